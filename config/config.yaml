@@ -1,0 +1,87 @@
+# Paper preset: every run of "Sail dynamics during tacking maneuvers" (Mavroyiakoumou & Alben).
+# Schema: workflow/schemas/config.schema.yaml. Run sets are lists of Cartesian grids; a preset
+# given with --configfile replaces each list it names. Add your own sweep by appending a grid
+# to `sweeps` (or by a config file of your own with a `sweeps:` list; see README).
+preset: paper
+results_dir: results
+
+# Numerical resolution, passed to every solver run (--m --dt --delta --save-dt).
+# Paper's method (JFM 2020) does not state them; values follow DESIGN.md sec. 3 and the
+# convergence study of docs/method.md.
+numerics:
+  m: 33          # Chebyshev-Lobatto nodes
+  dt: 0.01       # time step
+  delta: 0.2     # blob radius of the free sheet
+  save_dt: 0.1   # saving interval of tack runs
+
+# Steady runs (ramp of eq. 10, eta = 5): figs. 2, 4, 5, 6, 18 and the initial shapes of every tack.
+steady:
+  R1: 0.1        # "R1 is fixed at 10^-1 but does not affect the steady shapes"
+  tf: null       # final time of the ramp run; null = solver default
+  bump: 1.0e-3   # symmetric initial bump of the A = 0 runs (fig. 4), so the divergence can develop
+  sets:
+    - name: fig04          # y_defl vs T0 at 11 T0, A = 0, 1, 2, 5 deg, R3 = 10
+      R3: [10]
+      T0: [0.01, 0.1, 1, 1.4, 1.5, 1.6, 1.7, 1.75, 2, 3, 5]
+      A: [0, 1, 2, 5]
+    - name: fig05          # T0 = 10^-2, 10^-1.5, ..., 10^1 (as written in config/figures.yaml), A = 5, 10, 20
+      R3: [10, 100]
+      T0: [0.01, 0.03162, 0.1, 0.3162, 1, 3.162, 10]
+      A: [5, 10, 20]
+
+# Every tack starts at t_i and ends at t_f (sec. 4).
+tack:
+  t_i: 5
+  t_f: 500
+
+# The tacking sweep of sec. 5: 5 x 2 x 3 x 3 x 2 x 3 = 540 runs from 18 steady shapes.
+sweeps:
+  - name: paper
+    R1: [0.01, 0.1, 1, 10, 100]
+    R3: [10, 100]
+    T0: [0.01, 0.1, 1]
+    A: [5, 10, 20]
+    tack_time: [10, 80]
+    xi: [-0.2, 0, 0.2]
+
+# Overshoot (figs. 14-15); sigma = 0 members are sweep runs and are not recomputed.
+overshoot:
+  - name: fig14
+    R1: [0.01, 0.1, 1, 10]
+    R3: [100]
+    T0: [0.01]
+    A: [5]
+    tack_time: [10]
+    xi: [0]
+    sigma: [0, 0.2, 0.4, 0.6]
+  - name: fig15
+    R1: [0.1, 10]
+    R3: [100]
+    T0: [1]
+    A: [5]
+    tack_time: [10]
+    xi: [0]
+    sigma: [0, 0.2, 0.4, 0.6]
+
+# Slack sail (fig. 16 caption; C = 1.5 "never flips"); chord 2 members are sweep runs.
+slack:
+  - name: fig16
+    R1: [1, 10]
+    R3: [100]
+    T0: [0.01, 0.1]
+    A: [20]
+    tack_time: [10]
+    xi: [0]
+    chord: [2, 1.9, 1.5]
+
+figures:
+  spec: config/figures.yaml   # panels and run specs of every figure (docs/interfaces.md)
+  max_runs_per_panel: null    # null = every run of every panel
+  max_movies: null            # null = every movie of the spec
+
+threads: 1                    # per solver run (NUMBA_NUM_THREADS / OMP_NUM_THREADS)
+
+# Default resources of the run rules (the SLURM profile may override them).
+resources:
+  steady: {runtime: 60, mem_mb: 2000}
+  tack: {runtime: 720, mem_mb: 4000}

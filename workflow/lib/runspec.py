@@ -1,0 +1,125 @@
+"""Run specifications -> result paths, for the Snakemake workflow (issue 4).
+
+A run is named by its parameters only: the path of a result file is a pure function
+of the run's physical parameters and of the preset's numerics (resolution and times),
+so a run listed by several sets or figures is computed once. Numbers are written with
+`fmt` (shortest exact form: 0.01, 10, -0.2), which round-trips through `float`.
+
+Layout, below ``<results_dir>/runs/<numerics tag>/``::
+
+    steady/R1=0.1_R3=10_T0=0.01_A=5.h5
+    tack/R1=1_R3=10_T0=0.01_A=5_tack=10_xi=0_sigma=0_chord=2.h5
+"""
+import itertools
+
+#: Regular expression of one number as written by `fmt` (used as wildcard constraint).
+NUMBER = r"-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?"
+
+STEADY_KEYS = ("R3", "T0", "A")
+TACK_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
+TACK_DEFAULTS = {"sigma": 0.0, "chord": 2.0}
+
+
+class SpecError(ValueError):
+    """A run spec (config or figure spec) that is missing keys or has unknown ones."""
+
+
+def fmt(x):
+    """Shortest exact decimal form of a number: 100 -> '100', 1e-2 -> '0.01', -0.2 -> '-0.2'."""
+    x = float(x)
+    if x == 0.0:
+        return "0"
+    s = repr(x)
+    if s.endswith(".0"):
+        s = s[:-2]
+    return s
+
+
+def numerics_tag(numerics, steady, tack):
+    """Folder name that fixes everything a run depends on besides its parameters."""
+    tf_steady = "default" if steady.get("tf") is None else fmt(steady["tf"])
+    return (f"m{int(numerics['m'])}_dt{fmt(numerics['dt'])}_delta{fmt(numerics['delta'])}"
+            f"_save{fmt(numerics['save_dt'])}_steadytf{tf_steady}_bump{fmt(steady['bump'])}"
+            f"_ti{fmt(tack['t_i'])}_tf{fmt(tack['t_f'])}")
+
+
+def steady_spec(spec, R1):
+    """Normalised steady spec: dict with R1, R3, T0, A as floats."""
+    extra = set(spec) - set(STEADY_KEYS) - {"kind", "R1"}
+    missing = set(STEADY_KEYS) - set(spec)
+    if extra or missing:
+        raise SpecError(f"steady run spec {spec}: "
+                        + (f"unknown keys {sorted(extra)} " if extra else "")
+                        + (f"missing keys {sorted(missing)}" if missing else ""))
+    out = {"R1": float(spec.get("R1", R1))}
+    out.update({k: float(spec[k]) for k in STEADY_KEYS})
+    return out
+
+
+def tack_spec(spec):
+    """Normalised tack spec: dict with every key of TACK_KEYS as floats."""
+    extra = set(spec) - set(TACK_KEYS) - {"kind"}
+    missing = set(TACK_KEYS) - set(TACK_DEFAULTS) - set(spec)
+    if extra or missing:
+        raise SpecError(f"tack run spec {spec}: "
+                        + (f"unknown keys {sorted(extra)} " if extra else "")
+                        + (f"missing keys {sorted(missing)}" if missing else ""))
+    full = dict(TACK_DEFAULTS)
+    full.update({k: v for k, v in spec.items() if k != "kind"})
+    return {k: float(full[k]) for k in TACK_KEYS}
+
+
+def expand_grid(grid, keys, defaults=None):
+    """Cartesian product of a grid {key: [values]} in the order of `keys` (first key slowest)."""
+    defaults = defaults or {}
+    lists = []
+    for k in keys:
+        if k in grid:
+            values = grid[k]
+        elif k in defaults:
+            values = [defaults[k]]
+        else:
+            raise SpecError(f"grid {grid}: missing key {k!r}")
+        lists.append([float(v) for v in values])
+    return [dict(zip(keys, combo)) for combo in itertools.product(*lists)]
+
+
+def steady_grid(grid, R1):
+    return [dict(R1=float(R1), **s) for s in expand_grid(grid, STEADY_KEYS)]
+
+
+def tack_grid(grid):
+    return expand_grid(grid, TACK_KEYS, TACK_DEFAULTS)
+
+
+def unique(specs):
+    """Specs without repeats, first occurrence first."""
+    seen, out = set(), []
+    for s in specs:
+        key = tuple(sorted(s.items()))
+        if key not in seen:
+            seen.add(key)
+            out.append(s)
+    return out
+
+
+def steady_name(spec):
+    return f"R1={fmt(spec['R1'])}_R3={fmt(spec['R3'])}_T0={fmt(spec['T0'])}_A={fmt(spec['A'])}.h5"
+
+
+def tack_name(spec):
+    return (f"R1={fmt(spec['R1'])}_R3={fmt(spec['R3'])}_T0={fmt(spec['T0'])}_A={fmt(spec['A'])}"
+            f"_tack={fmt(spec['tack_time'])}_xi={fmt(spec['xi'])}"
+            f"_sigma={fmt(spec['sigma'])}_chord={fmt(spec['chord'])}.h5")
+
+
+#: Snakemake output patterns (wildcards named after the parameters).
+STEADY_PATTERN = "R1={R1}_R3={R3}_T0={T0}_A={A}.h5"
+TACK_PATTERN = ("R1={R1}_R3={R3}_T0={T0}_A={A}_tack={tack_time}_xi={xi}"
+                "_sigma={sigma}_chord={chord}.h5")
+
+
+def initial_of(tack, R1_steady):
+    """Steady spec whose shape a tack run starts from (R1 does not affect steady shapes)."""
+    return {"R1": float(R1_steady), "R3": tack["R3"], "T0": tack["T0"], "A": tack["A"]}
+

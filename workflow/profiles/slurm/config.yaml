@@ -1,0 +1,46 @@
+# SLURM profile (official snakemake-executor-plugin-slurm):
+#   snakemake all --profile workflow/profiles/slurm [--configfile config/quick.yaml]
+# Run it on the login node (inside tmux/screen): Snakemake submits one job per run with
+# sbatch and polls them. Put your partition/account in default-resources, or pass
+#   --default-resources slurm_partition=<p> slurm_account=<a>
+executor: slurm
+jobs: 200                 # jobs queued at once
+latency-wait: 60          # shared-filesystem delay before outputs are visible
+rerun-incomplete: true
+printshellcmds: true
+show-failed-logs: true
+retries: 1                # resubmit a job killed e.g. by a node failure
+
+default-resources:
+  runtime: 30             # minutes
+  mem_mb: 2000
+  cpus_per_task: 1
+  # slurm_partition: "<partition>"
+  # slurm_account: "<account>"
+
+# Per-rule resources. A paper-resolution tack run is single-threaded; runtime is its
+# wall-time limit in minutes (measured times: README "Timing").
+set-threads:
+  steady_run: 1
+  tack_run: 1
+set-resources:
+  steady_run:
+    runtime: 120
+    mem_mb: 2000
+    cpus_per_task: 1
+  tack_run:
+    runtime: 1440
+    mem_mb: 4000
+    cpus_per_task: 1
+  runs_table:
+    runtime: 60
+    mem_mb: 8000
+  steady_table:
+    runtime: 30
+    mem_mb: 4000
+  figure:
+    runtime: 60
+    mem_mb: 8000
+  movie:
+    runtime: 60
+    mem_mb: 4000

@@ -1,0 +1,244 @@
+# Configuration checks, run lists and input functions (issue 4). Run naming: workflow/lib/runspec.py.
+import sys
+from pathlib import Path
+
+import yaml
+from snakemake.utils import validate
+
+validate(config, schema="../schemas/config.schema.yaml")
+
+REPO = Path(workflow.basedir)
+sys.path.insert(0, str(REPO / "workflow" / "lib"))
+import runspec as rs  # noqa: E402
+
+RES = config["results_dir"].rstrip("/")
+TAG = rs.numerics_tag(config["numerics"], config["steady"], config["tack"])
+STEADY_DIR = f"{RES}/runs/{TAG}/steady"
+TACK_DIR = f"{RES}/runs/{TAG}/tack"
+LOGS = f"{RES}/logs"
+BENCH = f"{RES}/benchmarks"
+TABLES = {
+    "runs": f"{RES}/tables/runs.csv",
+    "steady": f"{RES}/tables/steady.csv",
+    "table1": f"{RES}/tables/table1.csv",
+}
+TABLE1_MD = f"{RES}/tables/table1.md"
+TABLE1_TEX = f"{RES}/tables/table1.tex"
+PAPER_CHECK = f"{RES}/paper_check.md"
+FIG_IDS = [f"fig{i:02d}" for i in range(1, 19)]
+
+wildcard_constraints:
+    R1=rs.NUMBER,
+    R3=rs.NUMBER,
+    T0=rs.NUMBER,
+    A=rs.NUMBER,
+    tack_time=rs.NUMBER,
+    xi=rs.NUMBER,
+    sigma=rs.NUMBER,
+    chord=rs.NUMBER,
+
+
+def _config_error(key, message):
+    raise ValueError(f"config key {key}: {message}")
+
+
+def _named_grids(section, expand):
+    """Expanded runs of a list of named grids; membership label '<section>:<name>' per run."""
+    names = [g["name"] for g in config[section]]
+    for n in names:
+        if names.count(n) > 1:
+            _config_error(f"{section}", f"grid name {n!r} is used twice")
+    runs, labels = [], {}
+    for grid in config[section]:
+        for spec in expand(grid):
+            key = tuple(sorted(spec.items()))
+            labels.setdefault(key, []).append(f"{section}:{grid['name']}")
+            runs.append(spec)
+    return rs.unique(runs), labels
+
+
+def _check_times():
+    t_i, t_f = config["tack"]["t_i"], config["tack"]["t_f"]
+    for section in ("sweeps", "overshoot", "slack"):
+        for grid in config[section]:
+            longest = max(grid["tack_time"])
+            if t_f <= t_i + longest:
+                _config_error("tack.t_f", f"t_f = {t_f} must exceed t_i + tack_time = "
+                              f"{t_i + longest} of {section} grid {grid['name']!r}")
+
+
+_check_times()
+R1_STEADY = config["steady"]["R1"]
+SWEEP_RUNS, _sweep_labels = _named_grids("sweeps", rs.tack_grid)
+OVERSHOOT_RUNS, _overshoot_labels = _named_grids("overshoot", rs.tack_grid)
+SLACK_RUNS, _slack_labels = _named_grids("slack", rs.tack_grid)
+SET_RUNS = rs.unique(SWEEP_RUNS + OVERSHOOT_RUNS + SLACK_RUNS)
+
+
+def _steady_sets():
+    names = [g["name"] for g in config["steady"]["sets"]]
+    for n in names:
+        if names.count(n) > 1:
+            _config_error("steady.sets", f"set name {n!r} is used twice")
+    runs, labels = [], {}
+    for grid in config["steady"]["sets"]:
+        for spec in rs.steady_grid(grid, R1_STEADY):
+            labels.setdefault(tuple(sorted(spec.items())), []).append(f"steady:{grid['name']}")
+            runs.append(spec)
+    return runs, labels
+
+
+_steady_runs, _steady_labels = _steady_sets()
+INITIAL_RUNS = rs.unique([rs.initial_of(s, R1_STEADY) for s in SET_RUNS])
+for _s in INITIAL_RUNS:
+    _steady_labels.setdefault(tuple(sorted(_s.items())), []).append("initial")
+STEADY_RUNS = rs.unique(_steady_runs + INITIAL_RUNS)
+
+
+def steady_path(spec):
+    return f"{STEADY_DIR}/{rs.steady_name(spec)}"
+
+
+def tack_path(spec):
+    return f"{TACK_DIR}/{rs.tack_name(spec)}"
+
+
+def run_path(spec):
+    """Result path of a figure-spec run (kind steady or tack)."""
+    kind = spec.get("kind")
+    if kind == "steady":
+        return steady_path(rs.steady_spec(spec, R1_STEADY))
+    if kind == "tack":
+        return tack_path(rs.tack_spec(spec))
+    raise rs.SpecError(f"run spec {spec}: kind must be 'steady' or 'tack'")
+
+
+def set_memberships():
+    """Result path -> ';'-joined set labels, for runs.csv and steady.csv."""
+    out = {}
+    for labels, path_of in ((_sweep_labels, tack_path), (_overshoot_labels, tack_path),
+                            (_slack_labels, tack_path), (_steady_labels, steady_path)):
+        for key, names in labels.items():
+            path = path_of(dict(key))
+            out.setdefault(path, [])
+            out[path].extend(n for n in names if n not in out[path])
+    return {p: ";".join(n) for p, n in out.items()}
+
+
+# ---- figure spec (config/figures.yaml, written by the figures engineer; docs/interfaces.md)
+
+def _load_figure_spec():
+    path = Path(config["figures"]["spec"])
+    if not path.is_absolute():
+        path = REPO / path
+    if not path.exists():
+        logger.warning(f"figure spec {path} not found: no figure, movie or table1 targets")
+        return {}
+    with open(path) as f:
+        spec = yaml.safe_load(f) or {}
+    limit = config["figures"]["max_runs_per_panel"]
+    out = {}
+    for item, entry in spec.items():
+        if not isinstance(entry, dict) or "module" not in entry:
+            raise rs.SpecError(f"{path}: entry {item!r} needs a 'module'")
+        panels, specs = {}, {}
+        for panel, runs in (entry.get("panels") or {}).items():
+            runs = list(runs or [])
+            if limit is not None:
+                runs = runs[:limit]
+            specs[str(panel)] = runs
+            try:
+                panels[str(panel)] = [run_path(r) for r in runs]
+            except rs.SpecError as exc:
+                raise rs.SpecError(f"{path}: {item} panel {panel}: {exc}") from None
+        tables = list(entry.get("tables") or [])
+        for t in tables:
+            if t not in TABLES:
+                raise rs.SpecError(f"{path}: {item}: unknown table {t!r} (one of {sorted(TABLES)})")
+        out[item] = {"module": entry["module"], "panels": panels, "specs": specs,
+                     "tables": tables}
+    return out
+
+
+FIG_SPEC = _load_figure_spec()
+
+
+def _check_figure_times():
+    t_i, t_f = config["tack"]["t_i"], config["tack"]["t_f"]
+    for item, entry in FIG_SPEC.items():
+        for panel, runs in entry["specs"].items():
+            for spec in runs:
+                if spec.get("kind") == "tack" and t_f <= t_i + float(spec["tack_time"]):
+                    _config_error("tack.t_f", f"t_f = {t_f} must exceed t_i + tack_time = "
+                                  f"{t_i + float(spec['tack_time'])} of {item} panel {panel} "
+                                  f"({config['figures']['spec']})")
+
+
+_check_figure_times()
+FIGS = [f for f in FIG_IDS if f in FIG_SPEC]
+_movie_panels = FIG_SPEC.get("movies", {}).get("panels", {})
+MOVIES = {name: paths[0] for name, paths in _movie_panels.items() if paths}
+if config["figures"]["max_movies"] is not None:
+    MOVIES = dict(list(MOVIES.items())[: config["figures"]["max_movies"]])
+
+
+def figure_png(fig):
+    return f"{RES}/figures/{fig}.png"
+
+
+def figure_target(fig):
+    """Input of the figNN target rule: the PNG, or a clear error when the spec lacks it."""
+    if fig not in FIG_SPEC:
+        raise ValueError(f"{fig} is not in the figure spec {config['figures']['spec']}")
+    return figure_png(fig)
+
+
+# ---- input functions and parameters
+
+def get_initial(wildcards):
+    spec = {"R1": R1_STEADY, "R3": float(wildcards.R3), "T0": float(wildcards.T0),
+            "A": float(wildcards.A)}
+    return steady_path(spec)
+
+
+def get_figure_panels(wildcards):
+    return FIG_SPEC[wildcards.fig]["panels"]
+
+
+def get_figure_tables(wildcards):
+    return {t: TABLES[t] for t in FIG_SPEC[wildcards.fig]["tables"]}
+
+
+def get_figure_input(wildcards):
+    runs = sorted({p for paths in get_figure_panels(wildcards).values() for p in paths})
+    return {"runs": runs, "tables": list(get_figure_tables(wildcards).values())}
+
+
+def get_movie_input(wildcards):
+    return MOVIES[wildcards.movie]
+
+
+def steady_args(wildcards):
+    n = config["numerics"]
+    args = [f"--R1 {wildcards.R1}", f"--R3 {wildcards.R3}", f"--T0 {wildcards.T0}",
+            f"--A {wildcards.A}", f"--m {n['m']}", f"--dt {rs.fmt(n['dt'])}",
+            f"--delta {rs.fmt(n['delta'])}"]
+    if config["steady"]["tf"] is not None:
+        args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
+    if float(wildcards.A) == 0.0 and config["steady"]["bump"] > 0:
+        args.append(f"--bump {rs.fmt(config['steady']['bump'])}")
+    return " ".join(args)
+
+
+def tack_args(wildcards):
+    n, t = config["numerics"], config["tack"]
+    return " ".join([
+        f"--R1 {wildcards.R1}", f"--tack-time {wildcards.tack_time}", f"--xi {wildcards.xi}",
+        f"--sigma {wildcards.sigma}", f"--chord {wildcards.chord}",
+        f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}",
+        f"--m {n['m']}", f"--dt {rs.fmt(n['dt'])}", f"--delta {rs.fmt(n['delta'])}",
+        f"--save-dt {rs.fmt(n['save_dt'])}"])
+
+
+def resource(kind, name, default):
+    return config.get("resources", {}).get(kind, {}).get(name, default)

@@ -1,0 +1,71 @@
+# Figures, movies and the paper check, as listed in the figure spec (config/figures.yaml).
+# Each figure rule gets the result files of its panels' runs and the tables it asks for.
+
+
+rule figure:
+    input:
+        unpack(get_figure_input),
+    output:
+        png=report(f"{RES}/figures/{{fig}}.png", category="Figures", caption="../report/figure.rst"),
+        pdf=f"{RES}/figures/{{fig}}.pdf",
+    log:
+        f"{LOGS}/figures/{{fig}}.log",
+    wildcard_constraints:
+        fig="fig[0-9][0-9]",
+    params:
+        module=lambda wildcards: FIG_SPEC[wildcards.fig]["module"],
+        panels=get_figure_panels,
+        tables=get_figure_tables,
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/figure.py"
+
+
+rule movie:
+    input:
+        get_movie_input,
+    output:
+        f"{RES}/movies/{{movie}}.mp4",
+    log:
+        f"{LOGS}/movies/{{movie}}.log",
+    wildcard_constraints:
+        movie="[A-Za-z0-9_]+",
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/movie.py"
+
+
+rule paper_check:
+    input:
+        TABLES.values(),
+    output:
+        report(PAPER_CHECK, category="Tables"),
+    log:
+        f"{LOGS}/paper_check.log",
+    params:
+        tables=TABLES,
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/paper_check.py"
+
+
+rule figures:
+    input:
+        [figure_png(f) for f in FIGS],
+
+
+rule movies:
+    input:
+        [f"{RES}/movies/{m}.mp4" for m in MOVIES],
+
+
+for _fig in FIG_IDS:
+
+    rule:
+        name:
+            _fig
+        input:
+            lambda wildcards, fig=_fig: figure_target(fig),

@@ -1,0 +1,27 @@
+# Steady shapes (ramp of eq. 10 + steady polish): figs. 2, 4, 5, 6, 18 and the initial shape of every tack.
+
+
+rule steady_run:
+    output:
+        f"{STEADY_DIR}/{rs.STEADY_PATTERN}",
+    log:
+        f"{LOGS}/runs/{TAG}/steady/{rs.STEADY_PATTERN}.log",
+    benchmark:
+        f"{BENCH}/runs/{TAG}/steady/{rs.STEADY_PATTERN}.tsv"
+    params:
+        args=steady_args,
+    threads: config["threads"]
+    resources:
+        mem_mb=resource("steady", "mem_mb", 2000),
+        runtime=resource("steady", "runtime", 60),
+    conda:
+        "../envs/sail.yaml"
+    shell:
+        "NUMBA_NUM_THREADS={threads} OMP_NUM_THREADS={threads} MKL_NUM_THREADS={threads} "
+        "OPENBLAS_NUM_THREADS={threads} "
+        "python3 -m solver steady {params.args} -o {output} > {log} 2>&1"
+
+
+rule steady:
+    input:
+        [steady_path(s) for s in STEADY_RUNS],

@@ -1,0 +1,58 @@
+# Tables (results/tables): runs.csv, steady.csv (solver/tables.py) and table1 (figures/table1.py).
+
+
+rule runs_table:
+    input:
+        [tack_path(s) for s in SET_RUNS],
+    output:
+        report(TABLES["runs"], category="Tables"),
+    log:
+        f"{LOGS}/tables/runs.log",
+    params:
+        sets=set_memberships(),
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/runs_table.py"
+
+
+rule steady_table:
+    input:
+        [steady_path(s) for s in STEADY_RUNS],
+    output:
+        report(TABLES["steady"], category="Tables"),
+    log:
+        f"{LOGS}/tables/steady.log",
+    params:
+        sets=set_memberships(),
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/steady_table.py"
+
+
+rule make_table1:
+    input:
+        runs=TABLES["runs"],
+    output:
+        csv=report(TABLES["table1"], category="Tables"),
+        md=report(TABLE1_MD, category="Tables"),
+        tex=TABLE1_TEX,
+    log:
+        f"{LOGS}/tables/table1.log",
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/table1.py"
+
+
+rule table1:
+    input:
+        TABLES["table1"],
+        TABLE1_MD,
+
+
+rule tables:
+    input:
+        TABLES.values(),
+        TABLE1_MD,

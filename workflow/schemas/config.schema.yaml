@@ -1,0 +1,157 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the sail-tacking workflow (issue 4). Presets: config/config.yaml (paper),
+  config/quick.yaml (small, same DAG shape). Lists of runs are Cartesian grids; a preset
+  file given with --configfile replaces every list it names (Snakemake merges dicts key by
+  key and replaces lists), so presets keep their run sets in lists.
+type: object
+additionalProperties: false
+required: [preset, results_dir, numerics, steady, tack, sweeps, overshoot, slack, figures, threads]
+
+$defs:
+  positive_list:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: number, exclusiveMinimum: 0}
+  angle_list:
+    description: angles of attack in degrees
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: number, minimum: 0, maximum: 45}
+  steady_grid:
+    type: object
+    additionalProperties: false
+    required: [name, R3, T0, A]
+    properties:
+      name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
+      R3: {$ref: "#/$defs/positive_list"}
+      T0: {$ref: "#/$defs/positive_list"}
+      A: {$ref: "#/$defs/angle_list"}
+  tack_grid:
+    type: object
+    additionalProperties: false
+    required: [name, R1, R3, T0, A, tack_time, xi]
+    properties:
+      name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
+      R1: {$ref: "#/$defs/positive_list"}
+      R3: {$ref: "#/$defs/positive_list"}
+      T0: {$ref: "#/$defs/positive_list"}
+      A:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 45}
+      tack_time: {$ref: "#/$defs/positive_list"}
+      xi:
+        description: offset of the Theta(t) spline (appendix A), |xi| < 0.5
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: -0.5, exclusiveMaximum: 0.5}
+      sigma:
+        description: overshoot of the Theta(t) spline (appendix A); 0 = none
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0, maximum: 2}
+        default: [0]
+      chord:
+        description: final chord C of the slack sail (eqs. 15-17); 2 = no slack
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 2}
+        default: [2]
+  tack_grids:
+    type: array
+    items: {$ref: "#/$defs/tack_grid"}
+  resources:
+    type: object
+    additionalProperties: false
+    properties:
+      runtime: {type: integer, minimum: 1, description: minutes}
+      mem_mb: {type: integer, minimum: 100}
+
+properties:
+  preset:
+    type: string
+    description: name of the preset (recorded in the logs only)
+  results_dir:
+    type: string
+    minLength: 1
+    description: folder of every output (runs, tables, figures, movies, logs, benchmarks)
+  numerics:
+    type: object
+    additionalProperties: false
+    required: [m, dt, delta, save_dt]
+    description: numerical resolution, passed to every solver run
+    properties:
+      m: {type: integer, minimum: 5, maximum: 1025, description: Chebyshev-Lobatto nodes}
+      dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: time step}
+      delta: {type: number, exclusiveMinimum: 0, maximum: 2, description: blob radius of the free sheet}
+      save_dt: {type: number, exclusiveMinimum: 0, maximum: 100, description: saving interval of tack runs}
+  steady:
+    type: object
+    additionalProperties: false
+    required: [R1, bump, sets]
+    properties:
+      R1: {type: number, exclusiveMinimum: 0, description: membrane mass of steady runs (does not affect steady shapes)}
+      tf:
+        description: final time of the steady ramp run (null = solver default)
+        oneOf:
+          - {type: "null"}
+          - {type: number, exclusiveMinimum: 0, maximum: 100000}
+        default: null
+      bump: {type: number, minimum: 0, maximum: 0.1, description: symmetric initial bump of A = 0 steady runs (--bump)}
+      sets:
+        type: array
+        items: {$ref: "#/$defs/steady_grid"}
+  tack:
+    type: object
+    additionalProperties: false
+    required: [t_i, t_f]
+    properties:
+      t_i: {type: number, minimum: 0, description: start of the tack}
+      t_f: {type: number, exclusiveMinimum: 0, maximum: 100000, description: final time of every tack run}
+  sweeps:
+    description: tacking sweeps (Cartesian grids); their union is the `sweep` target and the rows of runs.csv with sweep = True
+    $ref: "#/$defs/tack_grids"
+  overshoot:
+    description: overshoot runs (figs. 14-15)
+    $ref: "#/$defs/tack_grids"
+  slack:
+    description: slack-sail runs (fig. 16)
+    $ref: "#/$defs/tack_grids"
+  figures:
+    type: object
+    additionalProperties: false
+    required: [spec]
+    properties:
+      spec: {type: string, description: figure spec (docs/interfaces.md), relative to the repository root}
+      max_runs_per_panel:
+        description: build only the first N runs of each figure panel (null = all)
+        oneOf:
+          - {type: "null"}
+          - {type: integer, minimum: 1}
+        default: null
+      max_movies:
+        description: build only the first N movies of the spec (null = all)
+        oneOf:
+          - {type: "null"}
+          - {type: integer, minimum: 0}
+        default: null
+  threads:
+    type: integer
+    minimum: 1
+    maximum: 256
+    description: threads per solver run (NUMBA_NUM_THREADS, OMP_NUM_THREADS)
+  resources:
+    type: object
+    additionalProperties: false
+    description: default resources of the run rules (profiles may override them)
+    properties:
+      steady: {$ref: "#/$defs/resources"}
+      tack: {$ref: "#/$defs/resources"}
+    default: {}
