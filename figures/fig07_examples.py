@@ -1,0 +1,36 @@
+"""Fig. 7: five example tacks.
+
+Top row (a)-(e): membrane snapshots arrayed vertically, downward with time, gray to black,
+over t in [2, 100]. Bottom row (a1)-(e1): y(alpha,t) colour maps over the same interval,
+tack interval marked by black hash marks, flip class as check / ? / x.
+Panels: a..e, one tack run each (config/figures.yaml).
+"""
+import matplotlib.pyplot as plt
+
+from . import _common, _draw, style
+
+T_RANGE = (2.0, 100.0)
+PANELS = "abcde"
+
+
+def make(inputs, tables, output):
+    runs = _common.load_panels(inputs)
+    sel = [_common.panel_runs(runs, k, 1)[0] for k in PANELS]
+    fig = plt.figure(figsize=(10, 5.6))
+    gs = fig.add_gridspec(2, 5, height_ratios=[2.0, 1], hspace=0.3, wspace=0.25)
+    vlim = _draw.y_window_limits(sel, T_RANGE)
+    qm = None
+    map_axes = []
+    for j, (key, run) in enumerate(zip(PANELS, sel)):
+        ax = fig.add_subplot(gs[0, j])
+        _draw.snapshot_stack(ax, run, *T_RANGE, n=14)
+        style.panel_label(ax, f"({key})", x=0.08, y=1.04)
+        if run is not None and run.ok:
+            ax.set_title(run.label(("R1", "R3", "T0", "A", "xi")), fontsize=5.5, pad=12)
+        axm = fig.add_subplot(gs[1, j])
+        q = _draw.ymap(axm, run, T_RANGE, vlim, ylabel=(j == 0))
+        qm = qm or q
+        style.panel_label(axm, f"({key}1)")
+        map_axes.append(axm)
+    _draw.add_colorbar(fig, qm, map_axes)
+    return style.save(fig, output)

@@ -1,0 +1,206 @@
+"""Every figure module runs on small synthetic results and writes a non-empty PNG + PDF.
+
+The synthetic HDF5 files follow docs/hdf5.md (m = 17, nt ~ 60): a steady single hump at
+-A, a tack that flips (y -> -y(alpha,t0) after the tack), one that does not, a short
+failed run, and a slack run. The tables are hand-made CSVs with the columns of runs.csv
+and steady.csv. The figures read parameters from the file attributes, so one set of
+files serves every panel of every figure.
+"""
+import importlib
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from solver import chebyshev
+from solver.io import Result, write_result
+
+ROOT = Path(__file__).resolve().parents[1]
+M = 17
+
+
+def _attrs(kind, **kw):
+    a = dict(kind=kind, status="completed", status_reason="", R1=0.1, R3=10.0, T0=0.1,
+             A=10.0, m=M, dt=0.01, delta=0.2, save_dt=1.0, newton_tol=1e-10,
+             wake_dmin=1.0, wake_eps=0.1)
+    a.update(kw)
+    return a
+
+
+def _hump(A_deg, h=0.25):
+    """Chord at -A with a hump of height h on its upper side, at the Lobatto nodes."""
+    a = chebyshev.nodes(M)
+    th = -math.radians(A_deg)
+    bump = h * (1 - a ** 2) * (1 + 0.4 * a)
+    z = (-1 + (a + 1) * np.exp(1j * th)) + 1j * np.exp(1j * th) * bump
+    return a, z.real, z.imag
+
+
+def _series(t, a, x, y, theta, lift0=1.5):
+    nt = t.size
+    p = -1.5 * np.sqrt(np.clip((1 - a) / (1 + a + 1e-300), 0, None))[None, :] * np.ones((nt, 1))
+    p[:, 0] = np.nan
+    p[:, -1] = 0.0
+    lift = lift0 * (1 - np.exp(-t / 5))
+    return dict(t=t, x=x, y=y, p=p, gamma=np.zeros_like(x), lift=lift, drag=0.01 * lift,
+                lift_noLES=0.9 * lift, drag_noLES=0.0 * lift, theta=theta,
+                chord=np.full(nt, 2.0), gamma_bound=-lift, wall_time=0.01 * np.arange(nt),
+                n_wake=np.arange(nt))
+
+
+def write_steady(path, R3=10.0, T0=0.1, A=10.0, nt=40):
+    a, x0, y0 = _hump(A, 0.3 / (1 + T0) * (10 / R3) ** 0.5)
+    t = np.linspace(0, 40, nt)
+    ramp = 1 - np.exp(-(t / 5) ** 3)
+    theta = -math.radians(A) * ramp
+    x = np.tile(x0, (nt, 1))
+    y = np.tile(y0, (nt, 1)) * ramp[:, None]
+    res = Result(attrs=_attrs("steady", R3=R3, T0=T0, A=A, eta=5.0, t_f=40.0, t_reached=40.0,
+                              steady_converged=1),
+                 alpha=a, series=_series(t, a, x, y, theta),
+                 wake=dict(x=np.linspace(1, 30, 20), y=0.1 * np.sin(np.linspace(0, 6, 20)),
+                           gamma=np.full(20, 0.01)))
+    write_result(path, res)
+
+
+def write_tack(path, flips=True, R1=1.0, R3=10.0, T0=0.1, A=10.0, tack_time=10.0, xi=0.0,
+               sigma=0.0, chord=2.0, tf=60.0, nt=61, fail_at=None):
+    a, x0, y0 = _hump(A)
+    t = np.linspace(0, tf, nt)
+    ti = 5.0
+    s = np.clip((t - ti) / tack_time, 0, 1)
+    s = s * s * (3 - 2 * s)
+    theta = math.radians(A) * (2 * s - 1)
+    if flips:
+        c = 1 - 2 * np.clip((t - ti - 0.5 * tack_time) / tack_time, 0, 1)
+        c = c + 0.15 * np.exp(-np.clip(t - ti - tack_time, 0, None) / 8) * np.sin(t) * (t > ti)
+        c[-5:] = -1.0
+        y = c[:, None] * y0[None, :]
+    else:
+        shift = (np.sin(theta) - np.sin(-math.radians(A)))[:, None] * (a + 1)[None, :]
+        y = y0[None, :] + shift
+    x = np.tile(x0, (nt, 1))
+    status, reason, reached = "completed", "", tf
+    if fail_at is not None:
+        keep = t <= fail_at
+        t, x, y, theta = t[keep], x[keep], y[keep], theta[keep]
+        status, reason, reached = "failed", "Newton diverged", float(t[-1])
+    res = Result(attrs=_attrs("tack", R1=R1, R3=R3, T0=T0, A=A, tack_time=tack_time, xi=xi,
+                              sigma=sigma, chord=chord, t_i=ti, t_f=tf, t_reached=reached,
+                              status=status, status_reason=reason, initial="steady.h5"),
+                 alpha=a, series=_series(t, a, x, y, theta))
+    write_result(path, res)
+
+
+def runs_table(path):
+    """A runs.csv over a small (R3, T0, A) grid with known groups."""
+    rows = []
+    rng = np.random.default_rng(7)
+    for R3 in (10, 100):
+        for T0 in (0.01, 0.1, 1):
+            for A in (5, 10, 20):
+                for R1 in (0.01, 1, 100):
+                    for dt in (10, 80):
+                        flipped = A == 20 or (R3 == 100 and A == 10) or (T0 == 1 and A == 10)
+                        yd = 1e-3 * (1 + rng.random()) if flipped else 1 + rng.random()
+                        rows.append(dict(kind="tack", R1=R1, R3=R3, T0=T0, A=A, tack_time=dt,
+                                         xi=0.0, sigma=0.0, chord=2.0, status="completed",
+                                         t_reached=500.0, y_defl=0.2, y_dist=yd,
+                                         t1=20 + A, t2=40 + dt, t3=60 + dt,
+                                         flip="flipped" if flipped else "not_flipped",
+                                         lift=2.0 + 0.05 * A, drag=0.0, lift_noLES=1.8,
+                                         drag_noLES=0.0))
+    rows[0].update(status="failed", t_reached=80.0)
+    pd.DataFrame(rows).to_csv(path, index=False)
+
+
+def steady_table(path):
+    rows = []
+    for R3 in (10, 100):
+        for A in (0, 5, 10, 20):
+            for T0 in (0.01, 0.1, 1, 1.6, 1.75, 2):
+                yd = 0.0 if (A == 0 and T0 >= 1.75) else 0.2
+                rows.append(dict(kind="steady", R1=0.1, R3=R3, T0=T0, A=A, status="completed",
+                                 t_reached=200.0, y_defl=yd, lift=1 + 0.1 * A,
+                                 lift_noLES=0.9 + 0.08 * A, drag=1e-4, drag_noLES=-0.01,
+                                 kappa_bar=0.3))
+    pd.DataFrame(rows).to_csv(path, index=False)
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory):
+    d = tmp_path_factory.mktemp("synthetic")
+    write_steady(d / "steady.h5")
+    write_steady(d / "steady_A0.h5", A=0.0)
+    write_tack(d / "flip.h5", flips=True)
+    write_tack(d / "noflip.h5", flips=False, A=5.0)
+    write_tack(d / "failed.h5", flips=True, fail_at=20.0)
+    write_tack(d / "slack.h5", flips=True, chord=1.9)
+    runs_table(d / "runs.csv")
+    steady_table(d / "steady.csv")
+    return d
+
+
+def _inputs(name, d):
+    """Panels of config/figures.yaml with synthetic files in place of the real results."""
+    spec = yaml.safe_load((ROOT / "config" / "figures.yaml").read_text())[name]
+    cycle = [d / "flip.h5", d / "noflip.h5", d / "failed.h5", d / "slack.h5"]
+    inputs = {}
+    for j, (panel, runs) in enumerate(spec["panels"].items()):
+        if runs[0]["kind"] == "steady":
+            inputs[panel] = [str(d / ("steady_A0.h5" if runs[0]["A"] == 0 else "steady.h5"))] * len(runs)
+        else:
+            inputs[panel] = [str(cycle[(j + k) % len(cycle)]) for k in range(len(runs))]
+    tables = {k: str(d / f"{k}.csv") for k in ("runs", "steady")}
+    return spec, inputs, tables
+
+
+SPEC = yaml.safe_load((ROOT / "config" / "figures.yaml").read_text())
+FIGURES = [f"fig{n:02d}" for n in range(1, 19)
+           if (ROOT / "figures" / f"{SPEC[f'fig{n:02d}']['module']}.py").exists()]
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_figure_renders(name, data, tmp_path):
+    spec, inputs, tables = _inputs(name, data)
+    mod = importlib.import_module(f"figures.{spec['module']}")
+    out = tmp_path / f"{name}.png"
+    mod.make(inputs, tables, str(out))
+    assert out.stat().st_size > 5000
+    assert out.with_suffix(".pdf").stat().st_size > 1000
+
+
+@pytest.mark.parametrize("name", [f for f in FIGURES if f not in ("fig01", "fig03", "fig17")])
+def test_figure_quick_preset(name, data, tmp_path):
+    """Only the first run of each panel exists, tables are empty: the figure still renders."""
+    spec, inputs, _ = _inputs(name, data)
+    inputs = {k: v[:1] for k, v in inputs.items()}
+    empty = tmp_path / "empty.csv"
+    empty.write_text("")
+    mod = importlib.import_module(f"figures.{spec['module']}")
+    out = tmp_path / f"{name}.png"
+    mod.make(inputs, {"runs": str(empty), "steady": str(empty)}, str(out))
+    assert out.stat().st_size > 5000
+
+
+def test_missing_files_render_placeholders(data, tmp_path):
+    from figures import fig07_examples
+    inputs = {k: [str(tmp_path / "nope.h5")] for k in "abcde"}
+    out = tmp_path / "f7.png"
+    fig07_examples.make(inputs, {}, str(out))
+    assert out.stat().st_size > 5000
+
+
+def test_save_is_byte_stable(tmp_path):
+    import matplotlib.pyplot as plt
+    from figures import style
+    outs = []
+    for k in range(2):
+        fig, ax = plt.subplots()
+        ax.plot([0, 1], [0, 1])
+        p = style.save(fig, tmp_path / f"s{k}.png")
+        outs.append((p.read_bytes(), p.with_suffix(".pdf").read_bytes()))
+    assert outs[0] == outs[1]
