@@ -1,0 +1,444 @@
+"""Diagnostics of a run: the paper's measures as functions of arrays, and `summarize`.
+
+Arrays follow docs/hdf5.md: t (nt,), x, y (nt, m) or one frame (m,), on the
+Chebyshev-Lobatto nodes alpha_j = -cos(pi j/(m-1)) (node 0 = leading edge at (-1, 0)).
+Integrals over alpha use Clenshaw-Curtis weights, derivatives in alpha the spectral
+differentiation matrix, values between nodes the spectral (barycentric) interpolant,
+all from solver.chebyshev. Definitions, equation numbers, the flip rule and the
+handling of failed or short runs: docs/diagnostics.md.
+
+Angles A are in DEGREES (as in the HDF5 attributes); the tangent angle theta and the
+arc formulas' internal angles are radians.
+"""
+from functools import lru_cache
+import math
+
+import numpy as np
+from scipy.optimize import brentq
+
+from . import chebyshev
+
+#: Runs that stopped before this time are excluded from statistics (paper sec. 4).
+T_MIN_USABLE = 150.0
+#: Flip-time thresholds of t2 and t3 (paper, after eq. (12)).
+UPSILON_T2, UPSILON_T3 = 1e-2, 1e-3
+FLIPPED, NOT_FLIPPED, INDETERMINATE = "flipped", "not_flipped", "indeterminate"
+
+_N_FINE = 2001
+
+
+@lru_cache(maxsize=16)
+def _ops(m):
+    D = chebyshev.diff_matrix(m)
+    w = chebyshev.weights_cc(m)
+    fine = np.linspace(-1.0, 1.0, _N_FINE)
+    E = chebyshev.interp_matrix(m, fine)
+    for a in (D, w, E):
+        a.setflags(write=False)
+    return D, w, fine, E
+
+
+def _m(arr):
+    m = np.shape(arr)[-1]
+    if m < 3:
+        raise ValueError(f"need at least 3 nodes along alpha, got {m}")
+    return m
+
+
+# ----------------------------------------------------------------------------- geometry
+
+def chord_frame(x, y):
+    """Coordinates along and across the chord line from the LE to the TE.
+
+    Returns (X, Y, c): X the distance along the chord from the leading edge, Y the
+    signed distance from the chord line (positive on the left of LE -> TE, i.e. above
+    the chord for a chord pointing downstream: the side of the initial hump at
+    Theta = -A), c the chord length |zeta(1) - zeta(-1)|. Shapes as x, c per frame.
+    """
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    z = x + 1j * y
+    dz = z - z[..., :1]
+    chord = z[..., -1:] - z[..., :1]
+    c = np.abs(chord)
+    e = chord / np.where(c > 0.0, c, 1.0)
+    r = dz * np.conj(e)
+    return r.real, r.imag, c[..., 0]
+
+
+def deflection(x, y):
+    """Signed distance Y(alpha) of the membrane from its chord line (see `chord_frame`)."""
+    return chord_frame(x, y)[1]
+
+
+def y_defl(x, y):
+    """Maximum distance from the chord line, y_defl (paper sec. 3, fig. 4).
+
+    The maximum of |Y| over alpha, taken on the spectral interpolant (2001 equispaced
+    points plus the nodes), per frame: (m,) -> float, (nt, m) -> (nt,).
+    """
+    m = _m(x)
+    Y = deflection(x, y)
+    E = _ops(m)[3]
+    v = np.maximum(np.max(np.abs(Y @ E.T), axis=-1), np.max(np.abs(Y), axis=-1))
+    return float(v) if np.ndim(v) == 0 else v
+
+
+def stretch(x, y):
+    """Arc-length density ds/dalpha = |d zeta/d alpha| (spectral derivative)."""
+    D = _ops(_m(x))[0]
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    return np.hypot(x @ D.T, y @ D.T)
+
+
+def tangent_angle(x, y):
+    """Tangent angle theta(alpha, t) = arg(d zeta/d alpha) in radians, unwrapped in alpha."""
+    D = _ops(_m(x))[0]
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    return np.unwrap(np.arctan2(y @ D.T, x @ D.T), axis=-1)
+
+
+def tangent_extremum(x, y):
+    """Interior extremum of theta(alpha) for one frame: the inflection point (fig. 8's dot).
+
+    Critical points are sign changes of d theta/d alpha = (x' y'' - y' x'')/|zeta'|^2
+    on the spectral interpolant (2001 points), located by linear interpolation. Among
+    them the one with the largest |theta - Theta_chord| (Theta_chord = angle of the
+    chord line) is returned as (alpha*, theta*); (nan, nan) when theta is monotone.
+    """
+    m = _m(x)
+    D, _, fine, E = _ops(m)
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.ndim != 1:
+        raise ValueError("tangent_extremum takes one frame (m,)")
+    x1, y1 = D @ x, D @ y
+    x2, y2 = D @ x1, D @ y1
+    X1, Y1, X2, Y2 = E @ x1, E @ y1, E @ x2, E @ y2
+    speed2 = X1 ** 2 + Y1 ** 2
+    if np.any(speed2 == 0.0):
+        return math.nan, math.nan
+    dth = (X1 * Y2 - Y1 * X2) / speed2
+    dth = np.where(dth == 0.0, np.finfo(float).tiny, dth)   # a zero on the grid still counts
+    th = np.unwrap(np.arctan2(Y1, X1))
+    k = np.nonzero(np.sign(dth[1:-2]) * np.sign(dth[2:-1]) < 0.0)[0] + 1
+    if k.size == 0:
+        return math.nan, math.nan
+    frac = dth[k] / (dth[k] - dth[k + 1])
+    a_star = fine[k] + frac * (fine[k + 1] - fine[k])
+    th_star = th[k] + frac * (th[k + 1] - th[k])
+    chord_angle = math.atan2(y[-1] - y[0], x[-1] - x[0])
+    best = int(np.argmax(np.abs(th_star - chord_angle)))
+    return float(a_star[best]), float(th_star[best])
+
+
+def y_at(y, a):
+    """y(a, t) at material coordinate a by spectral interpolation (not the nearest node)."""
+    v = chebyshev.interp(np.asarray(y, dtype=float), a)
+    v = v[..., 0] if np.ndim(a) == 0 else v
+    return float(v) if np.ndim(v) == 0 else v
+
+
+def y_quarter(y):
+    """y_1/4(t) = y(-1/2, t) (paper sec. 6.1, fig. 11)."""
+    return y_at(y, -0.5)
+
+
+def y_mid(y):
+    """y_mid(t) = y(0, t) (paper fig. 15)."""
+    return y_at(y, 0.0)
+
+
+def mean_deflection(x, y):
+    """(1/2) int_{-1}^{1} Y(alpha, t) d alpha: the mean signed distance from the chord."""
+    w = _ops(_m(x))[1]
+    return 0.5 * (deflection(x, y) @ w)
+
+
+# ----------------------------------------------------------------------- circular arcs
+
+def _arc_Y(X, k, h):
+    """Minor arc with signed curvature k through (0, 0) and (2h, 0), as Y(X), X in [0, 2h].
+
+    Y = k (h^2 - u^2) / (sqrt(1 - k^2 u^2) + sqrt(1 - k^2 h^2)), u = X - h
+    (the sagitta form, smooth through k = 0; k > 0 bulges to Y > 0).
+    """
+    u = np.clip(X, 0.0, 2.0 * h) - h
+    q = h * h - u * u
+    a = np.sqrt(np.maximum(1.0 - k * k * u * u, 0.0))
+    b = np.sqrt(np.maximum(1.0 - k * k * h * h, 0.0))
+    s = a + b                      # zero only at the ends of a semicircle, where q = 0
+    return k * q / np.where(s > 0.0, s, 1.0), q, a, b, u
+
+
+def _arc_dY(X, k, h):
+    Y, q, a, b, u = _arc_Y(X, k, h)
+    s = a + b
+    return q / s + k * q * (k * u * u / a + k * h * h / b) / (s * s)
+
+
+def closest_arc(x, y):
+    """Closest circular arc through both ends (appendix B): (kappa_bar, side) of one frame.
+
+    kappa_bar = argmin_{0 < k <= 2/c} int (Y_arc(X) - Y(X))^2 dX over the chord, with
+    the minor arc (less than a semicircle) on either side of the chord; side = +1 when
+    the best arc bulges to the left of LE -> TE (above: the initial side), -1 to the
+    right, 0 for a flat membrane. The integral is the appendix's least squares in x,
+    written in the chord-aligned abscissa X (identical when the chord is horizontal;
+    the minor arc is a graph over its chord only in that frame) and evaluated as
+    sum_j w_j |X'(alpha_j)| (...)^2 with Clenshaw-Curtis weights. For chord 2,
+    0 <= kappa_bar <= 1. The minimum is bracketed on a grid of 401 curvatures and
+    polished by a root-find of dJ/dk, so an exact arc returns its curvature to round-off.
+    """
+    m = _m(x)
+    D, w, _, _ = _ops(m)
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.ndim != 1:
+        raise ValueError("closest_arc takes one frame (m,)")
+    X, Y, c = chord_frame(x, y)
+    if not (np.all(np.isfinite(X)) and np.all(np.isfinite(Y))) or c <= 0.0:
+        return math.nan, 0
+    h = 0.5 * float(c)
+    wx = w * np.abs(D @ X)
+    kmax = 1.0 / h
+
+    def J(k):
+        return np.sum(wx * (_arc_Y(X, k, h)[0] - Y) ** 2)
+
+    def dJ(k):
+        return 2.0 * np.sum(wx * (_arc_Y(X, k, h)[0] - Y) * _arc_dY(X, k, h))
+
+    grid = np.linspace(-kmax, kmax, 401)
+    vals = np.array([J(k) for k in grid])
+    i = int(np.argmin(vals))
+    inner = kmax * (1.0 - 1e-12)
+    lo = max(grid[max(i - 1, 0)], -inner)
+    hi = min(grid[min(i + 1, grid.size - 1)], inner)
+    k_star = float(grid[i])
+    if dJ(lo) < 0.0 < dJ(hi):
+        k_star = brentq(dJ, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+    side = 0 if k_star == 0.0 else (1 if k_star > 0.0 else -1)
+    return float(abs(k_star)), side
+
+
+def kappa_bar(x, y):
+    """Curvature of the closest circular arc (appendix B); see `closest_arc`."""
+    return closest_arc(x, y)[0]
+
+
+def arc_lift(kappa_bar, A):
+    """Exact lift of a circular-arc airfoil, paper eq. (18) (label eq:liftBatchelor).
+
+    L = 2 pi [ ((1 - sqrt(1-k^2)) / (1 + sqrt(1-k^2)))^(1/2) cos A + sin A ],
+    evaluated as 2 pi (h cos A + sin A) with h = k / (1 + sqrt(1-k^2)) (the same number,
+    stable as k -> 0). A in degrees; chord 2.
+    """
+    k = np.asarray(kappa_bar, dtype=float)
+    if np.any((k < 0.0) | (k > 1.0)):
+        raise ValueError("kappa_bar must be in [0, 1]")
+    Ar = np.radians(A)
+    hh = k / (1.0 + np.sqrt(1.0 - k * k))
+    v = 2.0 * np.pi * (hh * np.cos(Ar) + np.sin(Ar))
+    return float(v) if np.ndim(v) == 0 else v
+
+
+def linear_arc_lift(kappa_bar, A):
+    """Linearised arc lift L_l = pi (kappa_bar + 2A), paper eq. (8) (eq:linearLiftBatchelor).
+
+    A in degrees (converted to radians inside the formula).
+    """
+    v = np.pi * (np.asarray(kappa_bar, dtype=float) + 2.0 * np.radians(A))
+    return float(v) if np.ndim(v) == 0 else v
+
+
+# ----------------------------------------------------------------- histories (tacking)
+
+def _window_mean(t, f, t_start):
+    """(1/(t_f - t_start)) int_{t_start}^{t_f} f dt, trapezoid, f linear between steps."""
+    t = np.asarray(t, dtype=float)
+    f = np.asarray(f, dtype=float)
+    t_start = max(t_start, t[0])
+    if t[-1] <= t_start:
+        return float(f[-1])
+    keep = t > t_start
+    f0 = np.interp(t_start, t, f)
+    tt = np.concatenate([[t_start], t[keep]])
+    ff = np.concatenate([[f0], f[keep]])
+    return float(np.trapezoid(ff, tt) / (tt[-1] - tt[0]))
+
+
+def y_dist_integrand(x, y, y0):
+    """(1/2) int |y(alpha, t) + y(alpha, t0)| ds/dalpha d alpha per frame (eq. (11))."""
+    w = _ops(_m(x))[1]
+    return 0.5 * ((np.abs(np.asarray(y, float) + np.asarray(y0, float)) * stretch(x, y)) @ w)
+
+
+def y_dist(t, x, y):
+    """Distance from the flipped state, paper eq. (11) (label eq:ydist).
+
+    y_dist = (1/(t_f/2)) int_{t_f/2}^{t_f} (1/2) int |y(alpha,t) + y(alpha,t0)| ds/dalpha
+    d alpha dt / |y(1, t0)|, with t0 = t[0], t_f = t[-1] (the run's own last time), the
+    inner integral by Clenshaw-Curtis with the spectral ds/dalpha, the outer one by the
+    trapezoid rule over the saved steps in [t_f/2, t_f] (the integrand interpolated
+    linearly at t_f/2). NaN when |y(1, t0)| = 0 (A = 0).
+    """
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    norm = abs(y[0, -1])
+    if norm == 0.0:
+        return math.nan
+    g = y_dist_integrand(x, y, y[0])
+    return _window_mean(t, g, 0.5 * t[-1]) / norm
+
+
+def upsilon(y):
+    """Upsilon(t), paper eq. (12) (label eq:flipTimeRatio), relative to the last frame.
+
+    Upsilon = int (y(a,t_f) - y(a,t))^2 da / int (2 y(a,t_f))^2 da (Clenshaw-Curtis).
+    NaN everywhere when y(., t_f) = 0.
+    """
+    y = np.asarray(y, dtype=float)
+    w = _ops(_m(y))[1]
+    yf = y[-1]
+    den = 4.0 * float((yf * yf) @ w)
+    if den == 0.0:
+        return np.full(y.shape[0], math.nan)
+    return (((yf - y) ** 2) @ w) / den
+
+
+def last_crossing(t, f, threshold):
+    """Last time at which f(t) > threshold (t2, t3 of sec. 6).
+
+    The crossing between the last saved step above the threshold and the next one is
+    located by linear interpolation; t[-1] when f is above the threshold at the end;
+    NaN when f never exceeds it.
+    """
+    t = np.asarray(t, dtype=float)
+    f = np.asarray(f, dtype=float)
+    above = np.nonzero(f > threshold)[0]
+    if above.size == 0:
+        return math.nan
+    k = int(above[-1])
+    if k == t.size - 1:
+        return float(t[-1])
+    return float(t[k] + (f[k] - threshold) / (f[k] - f[k + 1]) * (t[k + 1] - t[k]))
+
+
+def flip_times(t, y):
+    """(t1, t2, t3) of sec. 6: t1 = int Upsilon dt (trapezoid from t[0] to t_f),
+    t2 / t3 = last times with Upsilon > 0.01 / 0.001 (`last_crossing`)."""
+    t = np.asarray(t, dtype=float)
+    ups = upsilon(y)
+    if not np.all(np.isfinite(ups)):
+        return math.nan, math.nan, math.nan
+    t1 = float(np.trapezoid(ups, t)) if t.size > 1 else 0.0
+    return t1, last_crossing(t, ups, UPSILON_T2), last_crossing(t, ups, UPSILON_T3)
+
+
+def classify_flip(t, x, y, t_min=T_MIN_USABLE):
+    """Flip classification (docs/diagnostics.md, "Flip rule").
+
+    s(t) = mean_deflection(t) * sign(mean_deflection(t0)): positive on the side of the
+    initial hump, negative on the mirrored side. Over the saved steps with
+    t >= t_f/2 (the window of y_dist):
+      'flipped'        if s < 0 at every step (stays on the mirror side),
+      'not_flipped'    if s > 0 at every step,
+      'indeterminate'  otherwise (it crosses the chord: oscillates between the sides),
+    and also 'indeterminate' when the run ends before t_min, the data are not finite,
+    or the initial shape has zero mean deflection.
+    """
+    t = np.asarray(t, dtype=float)
+    if t.size == 0 or t[-1] < t_min:
+        return INDETERMINATE
+    d = mean_deflection(x, y)
+    if not np.all(np.isfinite(d)) or d[0] == 0.0:
+        return INDETERMINATE
+    s = d[t >= 0.5 * t[-1]] * np.sign(d[0])
+    if np.all(s < 0.0):
+        return FLIPPED
+    if np.all(s > 0.0):
+        return NOT_FLIPPED
+    return INDETERMINATE
+
+
+def usable(summary, t_min=T_MIN_USABLE):
+    """Whether a run enters the statistics (paper sec. 4: runs that stopped before
+    t = 150 are excluded). Tack runs: t_reached >= t_min (a run that failed later
+    is kept, with its own t_f). Steady runs: status 'completed'."""
+    if summary.get("kind") == "steady":
+        return summary.get("status") == "completed"
+    tr = summary.get("t_reached")
+    return tr is not None and math.isfinite(tr) and tr >= t_min
+
+
+# -------------------------------------------------------------------------- summary
+
+def _plain(v):
+    """A JSON-friendly plain value: numpy scalars unwrapped, NaN/inf -> None."""
+    if isinstance(v, bytes):
+        v = v.decode()
+    if isinstance(v, np.ndarray) and v.ndim == 0:
+        v = v.item()
+    if isinstance(v, np.generic):
+        v = v.item()
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, np.ndarray):
+        return [_plain(a) for a in v.tolist()]
+    return v
+
+
+def _last(series, name):
+    a = series.get(name)
+    if a is None or np.size(a) == 0:
+        return None
+    return _plain(float(np.asarray(a, dtype=float).reshape(-1)[-1]))
+
+
+def _finite_frames(x, y):
+    return bool(np.all(np.isfinite(x)) and np.all(np.isfinite(y)))
+
+
+def summarize(result):
+    """One run as a flat dict of plain Python values (docs/interfaces.md).
+
+    Keys: every attribute of the file, then status, t_reached, y_defl, lift, drag,
+    lift_noLES, drag_noLES, kappa_bar (last saved step) and, for kind == 'tack',
+    y_dist, t1, t2, t3, flip. Whatever cannot be computed (no saved step, non-finite
+    data, A = 0) is None; flip is 'indeterminate' for runs that ended before t = 150.
+    """
+    attrs = {k: _plain(v) for k, v in result.attrs.items()}
+    series = result.series
+    out = dict(attrs)
+    t = np.asarray(series.get("t", np.zeros(0)), dtype=float).reshape(-1)
+    nt = t.size
+    out["status"] = attrs.get("status", "unknown")
+    out["t_reached"] = _plain(float(t[-1])) if nt else _plain(attrs.get("t_reached"))
+    for name in ("lift", "drag", "lift_noLES", "drag_noLES"):
+        out[name] = _last(series, name)
+    x = series.get("x")
+    y = series.get("y")
+    have = (x is not None and y is not None and nt > 0 and np.ndim(x) == 2
+            and np.shape(x)[0] == nt and np.shape(x)[1] >= 3)
+    out["y_defl"] = None
+    out["kappa_bar"] = None
+    if have:
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        xl, yl = x[-1], y[-1]
+        if _finite_frames(xl, yl):
+            out["y_defl"] = _plain(y_defl(xl, yl))
+            out["kappa_bar"] = _plain(closest_arc(xl, yl)[0])
+    if attrs.get("kind") == "tack":
+        out.update({"y_dist": None, "t1": None, "t2": None, "t3": None,
+                    "flip": INDETERMINATE})
+        if have and _finite_frames(x, y):
+            with np.errstate(divide="ignore", invalid="ignore"):
+                out["y_dist"] = _plain(y_dist(t, x, y))
+                t1, t2, t3 = flip_times(t, y)
+            out["t1"], out["t2"], out["t3"] = _plain(t1), _plain(t2), _plain(t3)
+            out["flip"] = classify_flip(t, x, y)
+    return out
