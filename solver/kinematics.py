@@ -310,6 +310,13 @@ class Tack(_Kinematics):
         (self._breaks, self._coeffs, self.lam,
          self.spline_x, self.spline_y, self.spline_w) = _tack_spline(self.xi, self.sigma)
 
+    @property
+    def spline_pieces(self):
+        """(breaks, coeffs) of Theta_hat_B: on [breaks[k], breaks[k+1]], with d = t_hat -
+        breaks[k], Theta_hat_B = ((c0 d + c1) d + c2) d + c3, (c0..c3) = coeffs[:, k]
+        (read-only arrays, e.g. for a compiled kernel)."""
+        return self._breaks, self._coeffs
+
     def theta_hat_B(self, t_hat):
         """The raw spaps spline Theta_hat_B(t_hat) (before the blend), for checks/figures."""
         return _out(t_hat, _pp_eval(self._breaks, self._coeffs,
@@ -324,7 +331,8 @@ class Tack(_Kinematics):
 
     def state(self, t):
         tt = np.asarray(t, dtype=float)
-        u = (tt - self.tack_start) / self.tack_time
+        with np.errstate(over="ignore"):        # |u| -> inf far from the tack is harmless
+            u = (tt - self.tack_start) / self.tack_time
         inside = (u > 0.0) & (u < 1.0)
         f, f1, f2 = _theta_hat(self._breaks, self._coeffs, np.clip(u, 0.0, 1.0))
         f = np.where(u <= 0.0, 0.0, np.where(u >= 1.0, 1.0, f))
