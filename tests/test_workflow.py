@@ -1,0 +1,359 @@
+"""Workflow checks (issue 4): DAG shape of the presets, figure inputs, config schema, lint.
+
+Dry-runs only (no solver needed): every call uses a temporary results_dir, so results on
+disk never change the job counts. The end-to-end run is in test_workflow_e2e.py.
+"""
+import itertools
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "workflow" / "lib"))
+import runspec as rs  # noqa: E402
+
+SCHEMA = REPO / "workflow" / "schemas" / "config.schema.yaml"
+PAPER = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+QUICK = yaml.safe_load((REPO / "config" / "quick.yaml").read_text())
+FIGURE_SPEC = yaml.safe_load((REPO / "config" / "figures.yaml").read_text())
+FIGURES = sorted(k for k in FIGURE_SPEC if re.fullmatch(r"fig\d\d", k))
+
+
+def snakemake(*args, tmp_path, check=True):
+    """Run snakemake in the repository with results under tmp_path; return the completed process."""
+    cmd = [sys.executable, "-m", "snakemake", "--nolock", *args,
+           "--config", f"results_dir={tmp_path}/results"]
+    proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def job_counts(*args, tmp_path):
+    """Jobs per rule of a dry-run (the 'Job stats' table)."""
+    out = snakemake("-n", *args, "--quiet", "rules", tmp_path=tmp_path)
+    text = out.stdout + out.stderr
+    table = text.split("Job stats:")[1]
+    counts = {}
+    for line in table.splitlines()[3:]:
+        parts = line.split()
+        if len(parts) != 2 or not parts[1].isdigit():
+            break
+        counts[parts[0]] = int(parts[1])
+    return counts
+
+
+def dag_files(target, *args, tmp_path):
+    """Output files of every job that `target` needs (snakemake --summary)."""
+    out = snakemake(target, "--summary", *args, tmp_path=tmp_path)
+    rows = [line.split("\t") for line in out.stdout.splitlines()[1:] if "\t" in line]
+    return {(r[0], r[2]) for r in rows}
+
+
+def parse_run(path):
+    """Parameters of a result file from its name (independent of the workflow's own code)."""
+    name = Path(path).name[: -len(".h5")]
+    params = {}
+    for item in name.split("_"):
+        key, value = item.split("=")
+        params["tack_time" if key == "tack" else key] = float(value)
+    return params
+
+
+def key(d):
+    return tuple(sorted(d.items()))
+
+
+def expected_runs(spec_entry, limit=None):
+    """(tack, steady) parameter sets of one figure-spec entry, initial shapes included."""
+    tack, steady = set(), set()
+    for runs in (spec_entry.get("panels") or {}).values():
+        for r in (runs[:limit] if limit else runs):
+            if r["kind"] == "tack":
+                full = {"sigma": 0.0, "chord": 2.0}
+                full.update({k: float(v) for k, v in r.items() if k != "kind"})
+                tack.add(key(full))
+                steady.add(key({"R1": 0.1, "R3": full["R3"], "T0": full["T0"], "A": full["A"]}))
+            else:
+                steady.add(key({"R1": 0.1, **{k: float(r[k]) for k in ("R3", "T0", "A")}}))
+    return tack, steady
+
+
+def files_by_rule(files, rule):
+    return {key(parse_run(f)) for f, r in files if r == rule}
+
+
+# ---------------------------------------------------------------- DAG shape
+
+
+def test_paper_sweep_is_540_runs_from_18_shapes(tmp_path):
+    counts = job_counts("sweep", tmp_path=tmp_path)
+    assert counts["tack_run"] == 540
+    assert counts["steady_run"] == 18
+
+
+def test_paper_sweep_parameters_are_the_papers(tmp_path):
+    files = dag_files("sweep", tmp_path=tmp_path)
+    runs = [dict(k) for k in files_by_rule(files, "tack_run")]
+    grid = {"R1": {0.01, 0.1, 1, 10, 100}, "R3": {10, 100}, "T0": {0.01, 0.1, 1},
+            "A": {5, 10, 20}, "tack_time": {10, 80}, "xi": {-0.2, 0, 0.2},
+            "sigma": {0}, "chord": {2}}
+    expected = {key(dict(zip(grid, combo))) for combo in itertools.product(*grid.values())}
+    assert {key(r) for r in runs} == {key({k: float(v) for k, v in dict(e).items()})
+                                      for e in expected}
+    shapes = files_by_rule(files, "steady_run")
+    assert {(d["R3"], d["T0"], d["A"]) for d in map(dict, shapes)} == set(
+        itertools.product([10.0, 100.0], [0.01, 0.1, 1.0], [5.0, 10.0, 20.0]))
+
+
+def test_paper_all_builds_each_run_once(tmp_path):
+    counts = job_counts("all", tmp_path=tmp_path)
+    # 540 sweep + 12 overshoot (fig. 14, sigma > 0) + 6 (fig. 15) + 8 slack (C = 1.9, 1.5)
+    assert counts["tack_run"] == 566
+    # 44 (fig. 4) + 42 (fig. 5) steady runs, 3 in both
+    assert counts["steady_run"] == 83
+    assert counts["figure"] == len(FIGURES)
+    assert counts["movie"] == len(FIGURE_SPEC["movies"]["panels"])
+    for rule in ("runs_table", "steady_table", "make_table1", "paper_check"):
+        assert counts[rule] == 1
+
+
+def test_paper_figure_runs_are_preset_runs(tmp_path):
+    """No figure of the paper preset needs a run outside the sweep, overshoot and slack sets."""
+    sets = files_by_rule(dag_files("sweep", tmp_path=tmp_path), "tack_run")
+    sets |= files_by_rule(dag_files("overshoot", tmp_path=tmp_path), "tack_run")
+    sets |= files_by_rule(dag_files("slack", tmp_path=tmp_path), "tack_run")
+    every = files_by_rule(dag_files("all", tmp_path=tmp_path), "tack_run")
+    assert every == sets
+
+
+def test_overshoot_and_slack_sets(tmp_path):
+    over = [dict(k) for k in files_by_rule(dag_files("overshoot", tmp_path=tmp_path), "tack_run")]
+    assert len(over) == 16 + 8
+    assert {r["sigma"] for r in over} == {0.0, 0.2, 0.4, 0.6}
+    slack = [dict(k) for k in files_by_rule(dag_files("slack", tmp_path=tmp_path), "tack_run")]
+    assert len(slack) == 12
+    assert {r["chord"] for r in slack} == {2.0, 1.9, 1.5}
+
+
+@pytest.fixture(scope="module")
+def paper_sets(tmp_path_factory):
+    """(tack, steady) parameter sets that runs.csv and steady.csv of the paper preset need."""
+    tmp = tmp_path_factory.mktemp("sets")
+    tack, steady = set(), set()
+    for target in ("sweep", "overshoot", "slack", "steady"):
+        files = dag_files(target, tmp_path=tmp)
+        tack |= files_by_rule(files, "tack_run")
+        steady |= files_by_rule(files, "steady_run")
+    return tack, steady
+
+
+@pytest.mark.parametrize("fig", FIGURES)
+def test_figure_target_depends_on_its_runs(fig, tmp_path, paper_sets):
+    files = dag_files(fig, tmp_path=tmp_path)
+    tack, steady = expected_runs(FIGURE_SPEC[fig])
+    tables = set(FIGURE_SPEC[fig].get("tables") or [])
+    if tables & {"runs", "table1"}:          # runs.csv: every tack run of the preset's sets
+        tack |= paper_sets[0]
+        steady |= {key({"R1": 0.1, "R3": d["R3"], "T0": d["T0"], "A": d["A"]})
+                   for d in map(dict, paper_sets[0])}
+    if "steady" in tables:                    # steady.csv: every steady run of the preset
+        steady |= paper_sets[1]
+    assert files_by_rule(files, "tack_run") == tack
+    assert files_by_rule(files, "steady_run") == steady
+    rules = {r for _, r in files}
+    assert ("runs_table" in rules) == bool(tables & {"runs", "table1"})
+    assert ("steady_table" in rules) == ("steady" in tables)
+
+
+def test_quick_preset_same_dag_shape(tmp_path):
+    paper = job_counts("all", tmp_path=tmp_path)
+    quick = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
+    assert set(quick) == set(paper)
+    assert quick["figure"] == paper["figure"]
+    assert quick["tack_run"] <= 60 and quick["steady_run"] <= 25
+    files = dag_files("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
+    for fig in FIGURES:
+        tack, steady = expected_runs(FIGURE_SPEC[fig], limit=1)
+        assert tack <= files_by_rule(files, "tack_run")
+        assert steady <= files_by_rule(files, "steady_run")
+
+
+@pytest.mark.parametrize("target", ["steady", "sweep", "overshoot", "slack", "tables", "figures",
+                                    "table1", "movies"] + [f"fig{i:02d}" for i in range(1, 19)])
+def test_every_target_dry_runs(target, tmp_path):
+    snakemake(target, "-n", "--configfile", "config/quick.yaml", "--quiet", "all", tmp_path=tmp_path)
+
+
+def test_slurm_profile_dry_runs(tmp_path):
+    out = snakemake("-n", "--profile", "workflow/profiles/slurm", "sweep",
+                    "--configfile", "config/quick.yaml", tmp_path=tmp_path)
+    assert "tack_run" in out.stdout + out.stderr
+
+
+@pytest.mark.parametrize("preset", ["config/config.yaml", "config/quick.yaml"])
+def test_lint_is_clean(preset, tmp_path):
+    out = snakemake("--lint", "--configfile", preset, tmp_path=tmp_path)
+    assert "Congratulations, your workflow is in a good condition!" in out.stdout + out.stderr
+
+
+# ---------------------------------------------------------------- config schema
+
+
+def validate(cfg):
+    from snakemake.utils import validate as sm_validate
+
+    sm_validate(cfg, str(SCHEMA))
+
+
+@pytest.mark.parametrize("cfg", [PAPER, QUICK, yaml.safe_load((REPO / "tests/data/tiny.yaml").read_text())])
+def test_presets_are_complete_and_valid(cfg):
+    validate(yaml.safe_load(yaml.safe_dump(cfg)))
+
+
+def _with(cfg, path, value):
+    cfg = yaml.safe_load(yaml.safe_dump(cfg))
+    node = cfg
+    for p in path[:-1]:
+        node = node[p]
+    if value is KeyError:
+        del node[path[-1]]
+    else:
+        node[path[-1]] = value
+    return cfg
+
+
+BAD = [
+    (("numerics", "m"), "many", "m"),                 # wrong type
+    (("numerics", "m"), 17.5, "m"),                   # not an integer
+    (("numerics", "m"), 2, "m"),                      # out of range
+    (("numerics", "dt"), -0.01, "dt"),
+    (("numerics", "dt"), 0, "dt"),
+    (("numerics", "delta"), "0.2", "delta"),
+    (("numerics", "mm"), 33, "mm"),                   # unknown key
+    (("numerics", "save_dt"), KeyError, "save_dt"),   # missing key
+    (("tack", "t_f"), -5, "t_f"),
+    (("tack", "t_i"), None, "t_i"),
+    (("steady", "bump"), 0.5, "bump"),
+    (("steady", "tf"), "long", "tf"),
+    (("steady", "sets", 0, "A"), [0, 60], "A"),
+    (("steady", "sets", 0, "T0"), [], "T0"),
+    (("sweeps", 0, "R1"), [0.01, -1], "R1"),
+    (("sweeps", 0, "R1"), [1, 1], "R1"),              # repeated value
+    (("sweeps", 0, "xi"), [0.7], "xi"),
+    (("sweeps", 0, "A"), [0], "A"),                   # tack needs A > 0
+    (("sweeps", 0, "tack_time"), "10", "tack_time"),
+    (("sweeps", 0, "Delta_t"), [10], "Delta_t"),
+    (("sweeps", 0, "name"), "my sweep!", "name"),
+    (("overshoot", 0, "sigma"), [3], "sigma"),
+    (("slack", 0, "chord"), [2.5], "chord"),
+    (("figures", "max_runs_per_panel"), 0, "max_runs_per_panel"),
+    (("figures", "spec"), KeyError, "spec"),
+    (("threads",), 0, "threads"),
+    (("resources", "tack", "runtime"), "1h", "runtime"),
+    (("colour",), "blue", "colour"),
+    (("sweeps",), {"paper": {}}, "sweeps"),
+]
+
+
+@pytest.mark.parametrize("path,value,name", BAD, ids=[f"{'.'.join(map(str, p))}={v!r}" for p, v, _ in BAD])
+def test_schema_rejects_bad_values_naming_the_key(path, value, name):
+    from snakemake.exceptions import WorkflowError
+
+    with pytest.raises(WorkflowError) as err:
+        validate(_with(PAPER, path, value))
+    assert name in str(err.value)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.one_of(st.text(max_size=5), st.booleans(), st.lists(st.integers(), max_size=2),
+                 st.integers(max_value=4), st.floats(allow_nan=True)))
+def test_schema_rejects_any_bad_m(value):
+    from snakemake.exceptions import WorkflowError
+
+    if isinstance(value, int) and not isinstance(value, bool) and value >= 5:
+        return
+    with pytest.raises(WorkflowError, match="m"):
+        validate(_with(PAPER, ("numerics", "m"), value))
+
+
+def _write_config(tmp_path, cfg):
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return str(path)
+
+
+@pytest.mark.parametrize("cfg,message", [
+    ({"numerics": {"m": "abc"}}, r"instance\['numerics'\]\['m'\]"),
+    ({"numerics": {"resolution": 3}}, "'resolution' was unexpected"),
+    ({"tack": {"t_f": 50}}, "tack.t_f"),               # t_f <= t_i + tack_time (80)
+])
+def test_snakemake_refuses_bad_config(cfg, message, tmp_path):
+    out = snakemake("-n", "--configfile", _write_config(tmp_path, cfg), tmp_path=tmp_path, check=False)
+    assert out.returncode != 0
+    assert re.search(message, out.stdout + out.stderr)
+
+
+def test_duplicate_grid_names_are_refused(tmp_path):
+    grid = dict(PAPER["sweeps"][0])
+    out = snakemake("-n", "--configfile", _write_config(tmp_path, {"sweeps": [grid, grid]}),
+                    tmp_path=tmp_path, check=False)
+    assert out.returncode != 0 and "used twice" in out.stdout + out.stderr
+
+
+def test_user_sweep_by_config_alone(tmp_path):
+    mine = {"name": "mine", "R1": [0.5], "R3": [30], "T0": [0.2], "A": [7.5],
+            "tack_time": [20], "xi": [0.1, -0.1], "sigma": [0.3]}
+    cfg = {"sweeps": PAPER["sweeps"] + [mine]}
+    counts = job_counts("sweep", "--configfile", _write_config(tmp_path, cfg), tmp_path=tmp_path)
+    assert counts["tack_run"] == 542 and counts["steady_run"] == 19
+
+
+# ---------------------------------------------------------------- run naming
+
+
+@given(st.floats(allow_nan=False, allow_infinity=False))
+def test_fmt_round_trips_and_matches_wildcard(x):
+    s = rs.fmt(x)
+    assert float(s) == x or (x == 0 and float(s) == 0)
+    assert re.fullmatch(rs.NUMBER, s)
+
+
+def test_fmt_examples():
+    assert [rs.fmt(v) for v in (100, 1e-2, -0.2, 0, 10.0, 0.03162, 1.5e-7)] == \
+        ["100", "0.01", "-0.2", "0", "10", "0.03162", "1.5e-07"]
+
+
+def test_run_names_are_parameter_functions():
+    a = rs.tack_spec({"kind": "tack", "R1": 1, "R3": 10, "T0": 0.1, "A": 5, "tack_time": 10, "xi": 0})
+    b = rs.tack_spec({"R1": 1.0, "R3": 10.0, "T0": 0.1, "A": 5.0, "tack_time": 10.0, "xi": 0.0,
+                      "sigma": 0, "chord": 2})
+    assert rs.tack_name(a) == rs.tack_name(b) == \
+        "R1=1_R3=10_T0=0.1_A=5_tack=10_xi=0_sigma=0_chord=2.h5"
+    assert parse_run(rs.tack_name(a)) == a
+
+
+@pytest.mark.parametrize("spec,message", [
+    ({"kind": "tack", "R1": 1, "R3": 10, "T0": 0.1, "A": 5, "xi": 0}, "tack_time"),
+    ({"kind": "tack", "R1": 1, "R3": 10, "T0": 0.1, "A": 5, "tack_time": 10, "xi": 0, "Xi": 1}, "Xi"),
+])
+def test_bad_tack_spec(spec, message):
+    with pytest.raises(rs.SpecError, match=message):
+        rs.tack_spec(spec)
+
+
+def test_bad_figure_spec_names_the_panel(tmp_path):
+    spec = {"fig07": {"module": "fig07_examples",
+                      "panels": {"a": [{"kind": "tack", "R1": 1, "R3": 10, "T0": 0.1, "A": 5}]},
+                      "tables": []}}
+    (tmp_path / "figs.yaml").write_text(yaml.safe_dump(spec))
+    out = snakemake("-n", "--configfile", _write_config(tmp_path, {"figures": {"spec": str(tmp_path / "figs.yaml")}}),
+                    tmp_path=tmp_path, check=False)
+    assert out.returncode != 0
+    assert "fig07 panel a" in out.stdout + out.stderr
