@@ -263,3 +263,18 @@ def test_summarize_nonfinite_frame():
     s = dg.summarize(res)
     json.dumps(s, allow_nan=False)
     assert s["y_defl"] is None and s["y_dist"] is None and s["flip"] == "indeterminate"
+
+
+@pytest.mark.parametrize("turn", [-0.7, 0.3, 2.0])
+def test_chord_frame_measures_are_rotation_invariant(turn, rng):
+    """y_defl, kappa_bar and the mean deflection do not depend on the chord's angle."""
+    a = chebyshev.nodes(M)
+    Y = 0.3 * (1 - a ** 2) * (1 + 0.4 * a) + 0.02 * np.sin(3 * np.pi * a) * (1 - a ** 2)
+    z = -1 + (1 + a + 1j * Y) * np.exp(-1j * math.radians(5.0))
+    zr = -1 + (z + 1) * np.exp(1j * turn)
+    ref = (dg.y_defl(z.real, z.imag), dg.kappa_bar(z.real, z.imag),
+           dg.mean_deflection(z.real, z.imag))
+    rot = (dg.y_defl(zr.real, zr.imag), dg.kappa_bar(zr.real, zr.imag),
+           dg.mean_deflection(zr.real, zr.imag))
+    np.testing.assert_allclose(rot, ref, rtol=1e-10)
+    np.testing.assert_allclose(dg.deflection(zr.real, zr.imag), Y, atol=1e-14)
