@@ -242,11 +242,12 @@ BAD = [
     (("tack", "t_i"), None, "t_i"),
     (("steady", "bump"), 0.5, "bump"),
     (("steady", "tf"), "long", "tf"),
-    (("steady", "sets", 0, "A"), [0, 60], "A"),
+    (("steady", "sets", 0, "A"), [0, 90], "A"),
     (("steady", "sets", 0, "T0"), [], "T0"),
     (("sweeps", 0, "R1"), [0.01, -1], "R1"),
     (("sweeps", 0, "R1"), [1, 1], "R1"),              # repeated value
-    (("sweeps", 0, "xi"), [0.7], "xi"),
+    (("sweeps", 0, "xi"), [0.45], "xi"),
+    (("sweeps", 0, "T0"), [-1], "T0"),
     (("sweeps", 0, "A"), [0], "A"),                   # tack needs A > 0
     (("sweeps", 0, "tack_time"), "10", "tack_time"),
     (("sweeps", 0, "Delta_t"), [10], "Delta_t"),

@@ -222,7 +222,7 @@ def steady_args(wildcards):
     n = config["numerics"]
     args = [f"--R1 {wildcards.R1}", f"--R3 {wildcards.R3}", f"--T0 {wildcards.T0}",
             f"--A {wildcards.A}", f"--m {n['m']}", f"--dt {rs.fmt(n['dt'])}",
-            f"--delta {rs.fmt(n['delta'])}"]
+            f"--delta {rs.fmt(n['delta'])}", f"--save-dt {rs.fmt(n['save_dt'])}"]
     if config["steady"]["tf"] is not None:
         args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
     if float(wildcards.A) == 0.0 and config["steady"]["bump"] > 0:

@@ -14,20 +14,25 @@ $defs:
     minItems: 1
     uniqueItems: true
     items: {type: number, exclusiveMinimum: 0}
+  nonnegative_list:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: number, minimum: 0}
   angle_list:
     description: angles of attack in degrees
     type: array
     minItems: 1
     uniqueItems: true
-    items: {type: number, minimum: 0, maximum: 45}
+    items: {type: number, minimum: 0, exclusiveMaximum: 90}
   steady_grid:
     type: object
     additionalProperties: false
     required: [name, R3, T0, A]
     properties:
       name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
-      R3: {$ref: "#/$defs/positive_list"}
-      T0: {$ref: "#/$defs/positive_list"}
+      R3: {$ref: "#/$defs/nonnegative_list"}
+      T0: {$ref: "#/$defs/nonnegative_list"}
       A: {$ref: "#/$defs/angle_list"}
   tack_grid:
     type: object
@@ -36,20 +41,20 @@ $defs:
     properties:
       name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
       R1: {$ref: "#/$defs/positive_list"}
-      R3: {$ref: "#/$defs/positive_list"}
-      T0: {$ref: "#/$defs/positive_list"}
+      R3: {$ref: "#/$defs/nonnegative_list"}
+      T0: {$ref: "#/$defs/nonnegative_list"}
       A:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: number, exclusiveMinimum: 0, maximum: 45}
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
       tack_time: {$ref: "#/$defs/positive_list"}
       xi:
-        description: offset of the Theta(t) spline (appendix A), |xi| < 0.5
+        description: offset of the Theta(t) spline (appendix A), |xi| < 0.43 (python -m solver tack --help)
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: number, exclusiveMinimum: -0.5, exclusiveMaximum: 0.5}
+        items: {type: number, exclusiveMinimum: -0.43, exclusiveMaximum: 0.43}
       sigma:
         description: overshoot of the Theta(t) spline (appendix A); 0 = none
         type: array
@@ -91,7 +96,7 @@ properties:
       m: {type: integer, minimum: 5, maximum: 1025, description: Chebyshev-Lobatto nodes}
       dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: time step}
       delta: {type: number, exclusiveMinimum: 0, maximum: 2, description: blob radius of the free sheet}
-      save_dt: {type: number, exclusiveMinimum: 0, maximum: 100, description: saving interval of tack runs}
+      save_dt: {type: number, exclusiveMinimum: 0, maximum: 100, description: saving interval (a multiple of dt)}
   steady:
     type: object
     additionalProperties: false

@@ -1,0 +1,105 @@
+"""solver.tables: runs.csv / steady.csv rows from result files (issue 4)."""
+import math
+import os
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from solver import io, tables
+
+
+def _result(path, kind, **params):
+    """A small synthetic result file: a one-hump membrane that flips sign during a tack."""
+    m, nt = 9, 41
+    alpha = -np.cos(np.pi * np.arange(m) / (m - 1))
+    t = np.linspace(0.0, 200.0 if kind == "tack" else 40.0, nt)
+    hump = 0.1 * (1 - alpha**2)
+    sign = np.where(t < 20.0, 1.0, -1.0) if kind == "tack" else np.ones(nt)
+    x = np.tile(alpha, (nt, 1))
+    y = sign[:, None] * hump[None, :]
+    series = {"t": t, "x": x, "y": y, "p": np.zeros((nt, m)), "gamma": np.zeros((nt, m)),
+              "lift": np.full(nt, 0.7), "drag": np.full(nt, 0.01),
+              "lift_noLES": np.full(nt, 0.6), "drag_noLES": np.full(nt, 0.05),
+              "theta": np.zeros(nt), "chord": np.full(nt, 2.0), "gamma_bound": np.zeros(nt),
+              "wall_time": np.linspace(0, 1, nt), "n_wake": np.zeros(nt, dtype=int)}
+    attrs = {"kind": kind, "status": "completed", "status_reason": "", "t_reached": t[-1],
+             "m": m, "dt": 0.01, "delta": 0.2, "save_dt": 5.0, "t_f": t[-1]}
+    attrs.update(params)
+    io.write_result(path, io.Result(attrs=attrs, alpha=alpha, series=series))
+    return str(path)
+
+
+TACK = {"R1": 1.0, "R3": 10.0, "T0": 0.1, "A": 5.0, "tack_time": 10.0, "xi": 0.0,
+        "sigma": 0.0, "chord": 2.0, "t_i": 5.0}
+
+
+@pytest.fixture
+def tack_files(tmp_path):
+    a = _result(tmp_path / "a.h5", "tack", **TACK)
+    b = _result(tmp_path / "b.h5", "tack", **{**TACK, "R1": 0.1, "sigma": 0.4})
+    return a, b
+
+
+def test_runs_table_has_one_row_per_run_and_every_column(tack_files, tmp_path):
+    a, b = tack_files
+    sets = {a: "sweeps:paper", b: "overshoot:fig14"}
+    out = tmp_path / "tables" / "runs.csv"
+    df = tables.write_runs_table([a, b], out, sets=sets)
+    back = pd.read_csv(out)
+    assert list(back.columns) == list(tables.RUNS_COLUMNS)
+    assert len(back) == 2 and len(df) == 2
+    # sorted by parameters: R1 = 0.1 first
+    assert list(back["R1"]) == [0.1, 1.0]
+    assert list(back["sweep"]) == [False, True]
+    assert list(back["overshoot"]) == [True, False]
+    assert not back["slack"].any()
+    assert set(back["status"]) == {"completed"}
+    assert np.allclose(back["lift"], 0.7) and np.allclose(back["drag_noLES"], 0.05)
+    for col in ("y_defl", "flip", "t_reached"):
+        assert back[col].notna().all(), col
+    assert set(back["flip"]) <= {"flipped", "not_flipped", "indeterminate"}
+
+
+def test_steady_table(tmp_path):
+    paths = [_result(tmp_path / f"s{i}.h5", "steady", R1=0.1, R3=10.0, T0=T0, A=5.0, eta=5.0,
+                     steady_converged=1)
+             for i, T0 in enumerate([1.0, 0.01])]
+    df = tables.write_steady_table(paths, tmp_path / "steady.csv", sets={paths[0]: "steady:fig05"})
+    assert list(df.columns) == list(tables.STEADY_COLUMNS)
+    assert list(df["T0"]) == [0.01, 1.0]
+    assert list(df["sets"].fillna("")) == ["", "steady:fig05"]
+    assert np.allclose(df["y_defl"], 0.1)
+    assert df["kappa_bar"].notna().all()
+
+
+def test_missing_summary_values_are_nan(tmp_path):
+    def fake(path):
+        return {"kind": "tack", "status": "failed", "status_reason": "Newton diverged",
+                "t_reached": 42.0, "y_dist": None, **TACK}
+
+    df = tables.build_runs_table(["x.h5"], summarize=fake)
+    assert df.loc[0, "status"] == "failed"
+    assert math.isnan(df.loc[0, "y_dist"]) and math.isnan(df.loc[0, "lift"])
+
+
+def test_wrong_kind_is_refused(tmp_path):
+    s = _result(tmp_path / "s.h5", "steady", R1=0.1, R3=10.0, T0=0.1, A=5.0)
+    with pytest.raises(ValueError, match="steady run in the table of tack runs"):
+        tables.build_runs_table([s])
+
+
+def test_corrupt_file_names_itself(tmp_path, tack_files):
+    bad = tmp_path / "bad.h5"
+    bad.write_bytes(b"not hdf5 at all")
+    with pytest.raises(io.ResultFileError, match="bad.h5"):
+        tables.build_runs_table([tack_files[0], str(bad)])
+    assert not (tmp_path / "runs.csv").exists()
+
+
+def test_result_files_are_opened_read_only(tack_files, tmp_path):
+    for p in tack_files:
+        os.chmod(p, 0o444)
+    before = [os.stat(p).st_mtime_ns for p in tack_files]
+    tables.write_runs_table(list(tack_files), tmp_path / "runs.csv")
+    assert [os.stat(p).st_mtime_ns for p in tack_files] == before
