@@ -1,0 +1,158 @@
+"""Python API: steady runs (ramp of eq. 10 + direct steady solve) and tacking runs.
+
+    res = simulate_steady(R3=10, T0=0.1, A=5)            # solver.io.Result
+    res = simulate_tack(steady_result, R1=1, tack_time=10, xi=0)
+
+A is in degrees. Both return a `solver.io.Result`; `solver.io.write_result` stores it.
+"""
+import numpy as np
+
+from . import chebyshev as ch
+from .io import Result
+from .kinematics import Ramp, Tack
+from .stepper import (STARTING_VORTEX_DISTANCE, Membrane, Numerics, numerics_attrs, run,
+                      stack, steady_solve)
+
+T_RAMP_DEFAULT = 40.0
+
+
+def _series(frames):
+    S = stack(frames)
+    return {k: S[k] for k in ("t", "x", "y", "p", "gamma", "lift", "drag", "lift_noLES",
+                              "drag_noLES", "theta", "chord", "gamma_bound", "wall_time",
+                              "n_wake")}
+
+
+def _y_defl(Z):
+    """Max distance from the chord line (for choosing among steady seeds)."""
+    c = (Z[-1] - Z[0]) / abs(Z[-1] - Z[0])
+    return float(np.max(np.abs(((Z - Z[0]) / c).imag)))
+
+
+def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.0,
+                    progress=True):
+    """Steady shape at angle of attack -A (paper sec. 3).
+
+    1. Ramp Theta(t) = -(1 - exp(-(t/5)^3)) A from the flat membrane at rest (eq. 10),
+       optionally with a symmetric bump y = bump (1 - alpha^2), integrated to t = tf.
+    2. Polish: direct Newton solve of the steady, wake-free equations (starting vortex at
+       infinity) seeded by the ramp's last shape. Because the starting vortex's influence
+       decays only like 1/t, the ramp alone would leave lifts ~1-3 % low; the polish
+       converges to the steady state to the Newton tolerance (docs/method.md).
+       For A = 0 with a bump, a second seed with a finite hump of the same sign is
+       tried as well, and the nontrivial solution kept when it exists.
+    The last row of the result is the polished steady state (when it converged).
+    """
+    num = (numerics or Numerics()).validate()
+    kin = Ramp(A, eta=5.0)
+    m = num.m
+    a = ch.nodes(m)
+    Z0 = a.astype(np.complex128) + 1j * bump * (1.0 - a * a)
+    sim = Membrane(R1, R3, T0, kin, num, Z0)
+    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="steady")
+    Zr = sim.Z1.copy()
+    lift_ramp = frames[-1]["lift"]
+    converged = False
+    shift = np.nan
+    if status == "completed":
+        zte = complex(-1.0 + 2.0 * np.exp(-1j * np.deg2rad(A)))
+        seeds = [Zr]
+        if A == 0 and bump != 0:
+            # the flat state is always a solution at A = 0: seed the hump on the bump's side
+            seeds.insert(0, Zr.real + 1j * np.sign(bump) * 0.3 * (1.0 - a * a))
+        best = None
+        for seed in seeds:
+            Zs, ok, _ = steady_solve(R3, T0, zte, seed, num)
+            if ok and (best is None or _y_defl(Zs) > _y_defl(best) + 1e-6):
+                best = Zs
+        if best is not None:
+            converged = True
+            shift = float(np.max(np.abs(best - Zr)))
+            polished = Membrane(R1, R3, T0, kin, num, best, t0=sim.t)
+            f = polished.frame()
+            f["wall_time"] = frames[-1]["wall_time"]
+            f["n_wake"] = frames[-1]["n_wake"]
+            frames[-1] = f
+        else:
+            reason = "steady polish did not converge; last row is the ramp state"
+    attrs = dict(kind="steady", status=status, status_reason=reason,
+                 t_reached=float(frames[-1]["t"]), R1=float(R1), R3=float(R3), T0=float(T0),
+                 A=float(A), eta=5.0, t_f=float(tf), bump=float(bump),
+                 steady_converged=int(converged), ramp_lift_end=float(lift_ramp),
+                 polish_shift=shift, n_steps=sim.n_steps, n_jacobians=sim.n_jac,
+                 n_newton=sim.n_iter)
+    attrs.update(numerics_attrs(num))
+    wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),
+                gamma=sim.gw[:sim.nw].copy())
+    return Result(attrs=attrs, alpha=a, series=_series(frames), wake=wake)
+
+
+def initial_state(steady):
+    """Shape of the last row of a steady result (the tack's initial condition)."""
+    return steady.series["x"][-1] + 1j * steady.series["y"][-1]
+
+
+def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, tf=500.0,
+                  numerics=None, progress=True, initial_path=""):
+    """Tacking run from a steady result (paper secs. 4-7).
+
+    The membrane starts at rest in the steady shape with the steady bound circulation
+    Gamma_b; the steady run's wake is not carried over: Kelvin's theorem is kept by one
+    starting vortex of circulation -Gamma_b placed 10^4 half-chords downstream, the
+    far-field image of a steady state reached from rest (its induced velocity on the
+    membrane is ~2e-5). Theta(t) follows appendix A (and eqs. 15-17 when chord < 2).
+    """
+    num = (numerics or Numerics()).validate()
+    A = float(steady.attrs["A"])
+    R3 = float(steady.attrs["R3"])
+    T0 = float(steady.attrs["T0"])
+    kin = Tack(A, tack_time, xi=xi, sigma=sigma, t_i=t_i, chord=chord)
+    Z0 = initial_state(steady)
+    if Z0.size != num.m:
+        Z0 = _resample(Z0, num.m)
+    sim = Membrane(R1, R3, T0, kin, num, Z0)
+    sim.add_starting_vortex(1.0 + STARTING_VORTEX_DISTANCE)
+    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="tack")
+    attrs = dict(kind="tack", status=status, status_reason=reason,
+                 t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
+                 tack_time=float(tack_time), xi=float(xi), sigma=float(sigma),
+                 chord=float(chord), t_i=float(t_i), t_f=float(tf), initial=str(initial_path),
+                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, n_newton=sim.n_iter)
+    attrs.update({k: v for k, v in kin.attrs().items() if k not in attrs})
+    attrs.update(numerics_attrs(num))
+    wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),
+                gamma=sim.gw[:sim.nw].copy())
+    return Result(attrs=attrs, alpha=sim.alpha, series=_series(frames), wake=wake)
+
+
+def _resample(Z, m):
+    """Spectral interpolation of a shape onto m Chebyshev-Lobatto nodes."""
+    a = ch.nodes(m)
+    E = ch.interp_matrix(Z.size, a)
+    return E @ Z.real + 1j * (E @ Z.imag)
+
+
+def flow_on_shape(Z, numerics=None):
+    """Steady, wake-free flow past a prescribed shape at rest (nodes Z on the Lobatto grid).
+
+    Returns a dict with lift, drag, lift_noLES, drag_noLES, gamma_bound, q and p.
+    Used for the flat-plate and circular-arc validations (DESIGN sec. 4).
+    """
+    from .forces import forces
+    from .membrane import evaluate, make_work
+    from .stepper import operators
+
+    Z = np.asarray(Z, dtype=np.complex128)
+    m = Z.size
+    num = numerics or Numerics(m=m)
+    ops = operators(m)
+    work = make_work(m)
+    u = np.concatenate([Z[1:-1].real, Z[1:-1].imag])
+    F = np.empty(u.size)
+    zc = np.zeros(m, dtype=np.complex128)
+    hist = (0.0, 0.0, 0.0, zc, zc, zc, zc, np.zeros(m), np.zeros(m))
+    wake = (np.zeros(1, dtype=np.complex128), np.zeros(1), np.zeros(1), 0, num.delta ** 2, 0.0, 1.0)
+    evaluate(u, Z[-1], ops, hist, wake, (0.0, 0.0, 0.0), False, work, F)
+    Ft, F0 = forces(work[19], work[5], work[4], work[3], ops[5], work[13])
+    return dict(lift=Ft.imag, drag=Ft.real, lift_noLES=F0.imag, drag_noLES=F0.real,
+                gamma_bound=float(ops[5] @ work[13]), q=work[13].copy(), p=work[18].copy())

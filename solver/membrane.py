@@ -1,0 +1,182 @@
+"""Membrane residual (eq. 4) coupled to the bound sheet, and its Newton solve.
+
+Unknowns of one implicit step: the interior node positions u = (x_1..x_{m-2}, y_1..y_{m-2}).
+For a given u the flow is linear: `evaluate` solves the bound-sheet system for q and the
+shed circulation, computes [p] and returns the residual of
+    R1 d_tt zeta - d_alpha(T shat) + [p] ds/dalpha nhat = 0,   T = T0 + R3 (ds/dalpha - 1)
+at the interior nodes. Time derivatives are variable-step BDF2:
+    d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}.
+Argument bundles (numba tuples):
+    ops  = (alpha, sq, D, P, G, wcheb, top)
+    hist = (a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2)       time history of zeta, d_t zeta, Gamma(alpha)
+    wake = (zw, gw, d2w, nw, d2new, place, dt)            free sheet at t^{n+1} (d2: squared blob radii)
+    phys = (R1, R3, T0)
+    work = (Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs)
+"""
+import numpy as np
+
+from ._jit import jit
+from .bound_sheet import assemble, mean_tangential_velocity, remainder_matrix
+from .forces import pressure_jump
+from .wake import INV_2PI_I, blob, wake_velocity_at
+
+
+def make_work(m):
+    """Preallocated work arrays for `evaluate` (allocation stays out of the time step)."""
+    c = lambda: np.zeros(m, dtype=np.complex128)  # noqa: E731
+    r = lambda: np.zeros(m)  # noqa: E731
+    return (c(), c(), c(), r(), c(), c(), c(), c(),
+            np.zeros((m, m), dtype=np.complex128), c(), c(),
+            np.zeros((m + 1, m + 1)), np.zeros(m + 1),
+            r(), r(), r(), r(), r(), r(), r(), c(), c())
+
+
+@jit
+def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
+    """Residual F(u) (length 2(m-2)); fills `work`. Returns (Gamma_new, z_new)."""
+    alpha, sq, D, P, G, wcheb, top = ops
+    a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2 = hist
+    zw, gw, d2w, nw, d2new, place, dt = wake
+    R1, R3, T0 = phys
+    Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs = work
+    m = alpha.size
+    ni = m - 2
+    Z[0] = -1.0 + 0j
+    Z[m - 1] = zte
+    for k in range(ni):
+        Z[k + 1] = u[k] + 1j * u[ni + k]
+    # geometry
+    for i in range(m):
+        acc = 0j
+        for j in range(m):
+            acc += D[i, j] * Z[j]
+        Za[i] = acc
+    for i in range(m):
+        acc = 0j
+        for j in range(m):
+            acc += D[i, j] * Za[j]
+        Zaa[i] = acc
+        sa[i] = abs(Za[i])
+        shat[i] = Za[i] / sa[i]
+        nhat[i] = 1j * shat[i]
+    # kinematics of the membrane (BDF2)
+    for i in range(m):
+        if unsteady:
+            Zt[i] = a0 * Z[i] + a1 * Z1[i] + a2 * Z2[i]
+            Ztt[i] = a0 * Zt[i] + a1 * V1[i] + a2 * V2[i]
+        else:
+            Zt[i] = 0j
+            Ztt[i] = 0j
+        tau[i] = (Zt[i] * np.conj(shat[i])).real
+    # flow
+    remainder_matrix(Z, Za, Zaa, alpha, R)
+    if unsteady:
+        wake_velocity_at(Z, zw, gw, nw, d2w, W)
+    else:
+        for i in range(m):
+            W[i] = 0j
+    znew = zte + place * dt * shat[m - 1]
+    for i in range(m):
+        Kn[i] = blob(Z[i] - znew, d2new) * INV_2PI_I if unsteady else 0j
+    gsum = 0.0
+    for k in range(nw):
+        gsum += gw[k]
+    assemble(sa, nhat, R, P, wcheb, top, Zt, W, Kn, -gsum, unsteady, A, b)
+    n = m + 1 if unsteady else m
+    x = np.linalg.solve(A[:n, :n], b[:n])
+    for j in range(m):
+        q[j] = x[j]
+    gnew = x[m] if unsteady else 0.0
+    mean_tangential_velocity(shat, R, wcheb, q, W, Kn, gnew, mu)
+    for i in range(m):
+        acc = 0.0
+        for j in range(m):
+            acc += G[i, j] * q[j]
+        Gam[i] = acc
+        Gt[i] = a0 * acc + a1 * Gam1[i] + a2 * Gam2[i] if unsteady else 0.0
+    pressure_jump(Gt, mu, tau, q, sq, sa, p, ps)
+    # membrane equation (eq. 4) at interior nodes
+    for i in range(m):
+        Ts[i] = (T0 + R3 * (sa[i] - 1.0)) * shat[i]
+    for i in range(m):
+        acc = 0j
+        for j in range(m):
+            acc += D[i, j] * Ts[j]
+        dTs[i] = acc
+    for k in range(ni):
+        i = k + 1
+        r = R1 * Ztt[i] - dTs[i] + p[i] * sa[i] * nhat[i]
+        F[k] = r.real
+        F[ni + k] = r.imag
+    return gnew, znew
+
+
+@jit
+def jacobian(u, zte, ops, hist, wake, phys, unsteady, work, F0, J):
+    """Forward-difference Jacobian of `evaluate` at u (F0 = F(u) on entry)."""
+    n = u.size
+    F1 = np.empty(n)
+    for c in range(n):
+        h = 1e-7 * max(1.0, abs(u[c]))
+        old = u[c]
+        u[c] = old + h
+        evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F1)
+        u[c] = old
+        for r in range(n):
+            J[r, c] = (F1[r] - F0[r]) / h
+
+
+@jit
+def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, maxit):
+    """Quasi-Newton solve: stored inverse Jacobian with Broyden ("good") rank-one updates,
+    rebuilt by finite differences when none is stored or when the iteration stalls.
+
+    Iterates u <- u - Jinv F(u) until max|du| < tol * max(1, max|u|). The Jacobian is
+    rebuilt at most once per call. Jinv is updated in place and carries over to the next
+    step, so the Jacobian is reused across steps.
+    Returns (status, iterations, n_jacobians, Gamma_new, z_new); status 0 = converged.
+    """
+    n = u.size
+    F = np.empty(n)
+    Fold = np.empty(n)
+    J = np.empty((n, n))
+    u0 = u.copy()
+    njac = 0
+    total = 0
+    for attempt in range(2):
+        if attempt == 1:
+            for k in range(n):
+                u[k] = u0[k]
+        if not have_jac or attempt == 1:
+            evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
+            jacobian(u, zte, ops, hist, wake, phys, unsteady, work, F, J)
+            Jinv[:, :] = np.linalg.inv(J)
+            njac += 1
+            have_jac = True
+        prev = np.inf
+        scale = max(1.0, np.max(np.abs(u)))
+        evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
+        for it in range(maxit):
+            if not np.all(np.isfinite(F)):
+                break
+            du = Jinv @ F
+            step = np.max(np.abs(du))
+            for k in range(n):
+                u[k] -= du[k]
+            total += 1
+            Fold[:] = F
+            gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
+            if step < tol * scale:
+                return 0, total, njac, gnew, znew
+            if it >= 2 and step > 0.5 * prev:
+                break
+            prev = step
+            # Broyden update of the inverse with s = -du, y = F - Fold
+            y = F - Fold
+            Jy = Jinv @ y
+            sJy = -(du @ Jy)
+            if sJy != 0.0:
+                sJ = -(du @ Jinv)
+                corr = (-du - Jy) / sJy
+                Jinv += np.outer(corr, sJ)
+    return 1, total, njac, 0.0, 0j

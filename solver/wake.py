@@ -1,0 +1,101 @@
+"""Free vortex sheet (wake): regularised point vortices shed from the trailing edge.
+
+Velocities are returned as complex conjugates u - i v (the paper's convention, eq. 6).
+A Krasny blob of radius delta regularises the kernel:
+    u - i v = Gamma conj(z - z0) / (2 pi i (|z - z0|^2 + delta^2)).
+Elements are stored oldest first; the newest (just shed) element is last.
+"""
+import numpy as np
+
+from ._jit import jit
+
+INV_2PI_I = 1.0 / (2j * np.pi)
+
+
+@jit
+def blob(d, delta2):
+    """conj(d) / (|d|^2 + delta^2): regularised 1/d."""
+    return np.conj(d) / (d.real * d.real + d.imag * d.imag + delta2)
+
+
+@jit
+def blob_radii(zw, nw, z_te, delta, taper, delta0, d2):
+    """Squared blob radii d2[k] = delta0^2 + delta^2 (1 - exp(-(|z_k - z_TE|/taper)^2)).
+
+    The regularisation is tapered towards the trailing edge so that the body feels the
+    newly shed vorticity almost as point vortices (docs/method.md, Wagner test)."""
+    for k in range(nw):
+        d = abs(zw[k] - z_te)
+        if taper > 0.0:
+            d2[k] = delta0 * delta0 + delta * delta * (1.0 - np.exp(-(d / taper) ** 2))
+        else:
+            d2[k] = delta0 * delta0 + delta * delta
+
+
+@jit
+def wake_velocity_at(z, zw, gw, nw, d2, out):
+    """out[i] = conjugate velocity induced at z[i] by the first nw wake elements."""
+    for i in range(z.size):
+        acc = 0j
+        for k in range(nw):
+            acc += gw[k] * blob(z[i] - zw[k], d2[k])
+        out[i] = acc * INV_2PI_I
+
+
+@jit
+def wake_self_velocity(zw, gw, nw, d2, out):
+    """out[k] = conjugate velocity at element k induced by the other elements (blob BR)."""
+    for k in range(nw):
+        out[k] = 0j
+    for k in range(nw):
+        for l in range(k + 1, nw):
+            v = blob(zw[k] - zw[l], 0.5 * (d2[k] + d2[l])) * INV_2PI_I
+            # blob(-d) = -blob(d): the pair interaction is antisymmetric.
+            out[k] += gw[l] * v
+            out[l] -= gw[k] * v
+
+
+@jit
+def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
+    """Merge adjacent same-sign elements far from the trailing edge.
+
+    Elements k, k+1 (adjacent in shedding order) merge when both lie farther than `dmin`
+    from the trailing edge, their circulations have the same sign, and their distance
+    is below eps * (distance of k from the trailing edge). The merged element sits at
+    the circulation-weighted centroid, so total circulation and its first moment
+    sum(Gamma z) are conserved exactly; its velocities are weighted the same way.
+    Returns (new nw, number of merges, circulation carried by merged elements).
+    """
+    if nw < 3:
+        return nw, 0, 0.0
+    nmerge = 0
+    merged_circ = 0.0
+    out = 0
+    k = 0
+    while k < nw:
+        if k + 1 < nw - 1:
+            a = zw[k]
+            b = zw[k + 1]
+            da = abs(a - z_te)
+            db = abs(b - z_te)
+            ga = gw[k]
+            gb = gw[k + 1]
+            if (da > dmin and db > dmin and ga * gb > 0.0
+                    and abs(a - b) < eps * da):
+                g = ga + gb
+                zw[out] = (ga * a + gb * b) / g
+                uw[out] = (ga * uw[k] + gb * uw[k + 1]) / g
+                uw_prev[out] = (ga * uw_prev[k] + gb * uw_prev[k + 1]) / g
+                gw[out] = g
+                merged_circ += abs(g)
+                nmerge += 1
+                out += 1
+                k += 2
+                continue
+        zw[out] = zw[k]
+        gw[out] = gw[k]
+        uw[out] = uw[k]
+        uw_prev[out] = uw_prev[k]
+        out += 1
+        k += 1
+    return out, nmerge, merged_circ

@@ -1,0 +1,141 @@
+"""Unsteady validation: Kelvin, Wagner, static divergence, approach to steady state."""
+import numpy as np
+import pytest
+
+from solver import chebyshev as ch
+from solver.api import simulate_steady, simulate_tack
+from solver.kinematics import Ramp
+from solver.stepper import Membrane, Numerics, run, stack, steady_solve
+
+# Wagner's function (t in half-chords), exact values from Theodorsen's function (DESIGN sec. 4)
+WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
+
+
+def wagner_lift(numerics, A_deg=2.0, t_end=20.0):
+    m = numerics.m
+    A = np.deg2rad(A_deg)
+    Zp = -1.0 + (ch.nodes(m) + 1.0) * np.exp(-1j * A)
+    sim = Membrane(0.0, 1.0, 1.0, None, numerics, Zp.copy(), shape=lambda t: Zp)
+    frames, status, _ = run(sim, t_end, numerics.save_dt, progress=False)
+    assert status == "completed"
+    S = stack(frames)
+    return S["t"], S["lift"] / (2 * np.pi * np.sin(A)), sim
+
+
+def test_wagner_impulsive_start_default_resolution():
+    num = Numerics(save_dt=0.1)
+    t, phi, sim = wagner_lift(num)
+    for tt, exact in WAGNER.items():
+        err = abs(np.interp(tt, t, phi) / exact - 1)
+        if tt >= 5:
+            assert err < 0.01, (tt, err)
+        elif tt >= 2:
+            assert err < 0.03, (tt, err)
+    # Kelvin: bound + free circulation = 0 to round-off
+    assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
+
+
+def test_wagner_within_tolerance_at_other_time_steps():
+    errs = []
+    for dt in (0.02, 0.01):
+        t, phi, _ = wagner_lift(Numerics(dt=dt, save_dt=0.1), t_end=5.0)
+        errs.append(abs(np.interp(5.0, t, phi) / WAGNER[5.0] - 1))
+    assert errs[1] < 0.01 and errs[0] < 0.01
+
+
+@pytest.fixture(scope="module")
+def steady_small():
+    num = Numerics(m=17, dt=0.02, save_dt=0.2)
+    return simulate_steady(10.0, 1.0, 10.0, tf=20.0, numerics=num, progress=False)
+
+
+def test_steady_polish_is_a_steady_state(steady_small):
+    r = steady_small
+    assert r.attrs["steady_converged"] == 1
+    lift, drag = r.series["lift"][-1], r.series["drag"][-1]
+    # d'Alembert and Kutta-Joukowski
+    assert abs(drag) < 1e-4 * lift
+    assert abs(lift + r.series["gamma_bound"][-1]) < 1e-4 * lift
+    # uniform stretch (uniform tension) along the membrane
+    Z = r.series["x"][-1] + 1j * r.series["y"][-1]
+    sa = np.abs(ch.diff_matrix(17) @ Z)
+    assert sa.max() - sa.min() < 1e-4 * sa.mean()
+    # the ramp approaches the polished value from below (starting vortex still nearby)
+    assert 0.85 * lift < r.attrs["ramp_lift_end"] < lift
+
+
+def test_kelvin_holds_at_every_step_of_a_tack(steady_small):
+    from solver.kinematics import Tack
+    num = Numerics(m=17, dt=0.02, save_dt=0.2)
+    Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
+    sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2, t_i=1.0), num, Z0)
+    sim.add_starting_vortex(1.0 + 1e4)
+    for _ in range(300):
+        sim.advance(num.dt)
+        assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
+
+
+def test_tack_run_flips_sign_of_trailing_edge_and_records(steady_small):
+    num = Numerics(m=17, dt=0.02, save_dt=0.2)
+    r = simulate_tack(steady_small, R1=1.0, tack_time=10.0, xi=0.0, tf=20.0, numerics=num,
+                      progress=False)
+    assert r.attrs["status"] == "completed"
+    th = r.series["theta"]
+    assert abs(th[0] + np.deg2rad(10)) < 1e-9 and abs(th[-1] - np.deg2rad(10)) < 1e-9
+    assert r.series["x"].shape == (r.series["t"].size, 17)
+
+
+@pytest.mark.parametrize("T0,grows", [(1.5, True), (2.0, False)])
+def test_static_divergence_at_zero_angle(T0, grows):
+    """Flat membrane at A = 0 is unstable below T0* = 1.7275 (DESIGN sec. 4)."""
+    m = 17
+    a = ch.nodes(m)
+    num = Numerics(m=m, dt=0.02, save_dt=1.0)
+    sim = Membrane(0.1, 10.0, T0, Ramp(0.0), num, a + 1e-3j * (1 - a * a))
+    frames, status, _ = run(sim, 100.0, 1.0, progress=False)
+    ymax = np.abs(stack(frames)["y"]).max(axis=1)
+    if grows:
+        assert ymax[-1] > 0.1
+        # fore-aft symmetric mode: the peak is at mid-chord (its side is set by the
+        # impulsive-start transient, not by the sign of the tiny seed)
+        y = np.abs(frames[-1]["y"])
+        assert abs(ch.interp(y, [0.0])[0] - y.max()) < 0.02 * y.max()
+    else:
+        assert ymax[-1] < 1e-4
+
+
+@pytest.mark.parametrize("T0,hump", [(1.70, True), (1.75, False)])
+def test_divergence_threshold_by_direct_steady_solve(T0, hump):
+    m = 33
+    a = ch.nodes(m)
+    num = Numerics(m=m)
+    Z, ok, _ = steady_solve(10.0, T0, 1.0 + 0j, a + 0.2j * (1 - a * a), num)
+    assert ok
+    assert (np.abs(Z.imag).max() > 1e-3) == hump
+
+
+def test_divergence_amplitude_large_R3():
+    """y_max ~ 1.26 sqrt((T0* - T0)/R3) for large R3 (DESIGN sec. 4)."""
+    m = 33
+    a = ch.nodes(m)
+    R3, T0 = 1000.0, 1.6
+    Z, ok, _ = steady_solve(R3, T0, 1.0 + 0j, a + 0.05j * (1 - a * a), Numerics(m=m))
+    assert ok
+    ymax = np.abs(Z.imag).max()
+    assert abs(ymax / (1.26 * np.sqrt((1.7275 - T0) / R3)) - 1) < 0.05
+
+
+@pytest.mark.slow
+def test_long_steady_run_drag_decays():
+    """R3 = 10, T0 = 1, A = 5 deg: |drag/lift| < 1e-2 by t = 200, uniform tension."""
+    m = 33
+    a = ch.nodes(m)
+    num = Numerics(m=m, dt=0.02, save_dt=1.0)
+    sim = Membrane(0.1, 10.0, 1.0, Ramp(5.0), num, a.astype(complex))
+    frames, status, _ = run(sim, 200.0, 1.0, progress=False)
+    assert status == "completed"
+    f = frames[-1]
+    assert abs(f["drag"] / f["lift"]) < 1e-2
+    Z = f["x"] + 1j * f["y"]
+    sa = np.abs(ch.diff_matrix(m) @ Z)
+    assert (sa.max() - sa.min()) / sa.mean() < 1e-2

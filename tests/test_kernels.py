@@ -1,0 +1,84 @@
+"""numba kernels against brute-force numpy references on small inputs."""
+import numpy as np
+
+from solver import chebyshev as ch
+from solver.bound_sheet import remainder_matrix, sheet_velocity_at
+from solver.wake import coarsen, wake_self_velocity, wake_velocity_at
+
+
+def test_blob_velocities_match_numpy(rng):
+    n = 7
+    zw = rng.normal(size=n) + 1j * rng.normal(size=n)
+    gw = rng.normal(size=n)
+    d2 = rng.uniform(0.01, 0.1, size=n)
+    z = rng.normal(size=5) + 1j * rng.normal(size=5)
+    out = np.empty(5, dtype=complex)
+    wake_velocity_at(z, zw, gw, n, d2, out)
+    d = z[:, None] - zw[None, :]
+    ref = (gw * np.conj(d) / (np.abs(d) ** 2 + d2)).sum(axis=1) / (2j * np.pi)
+    assert np.allclose(out, ref, rtol=1e-13, atol=1e-15)
+    self_v = np.empty(n, dtype=complex)
+    wake_self_velocity(zw, gw, n, d2, self_v)
+    d = zw[:, None] - zw[None, :]
+    D2 = 0.5 * (d2[:, None] + d2[None, :])
+    K = np.conj(d) / (np.abs(d) ** 2 + D2)
+    np.fill_diagonal(K, 0)
+    assert np.allclose(self_v, (K * gw).sum(axis=1) / (2j * np.pi), rtol=1e-13, atol=1e-15)
+
+
+def test_point_vortex_limit_is_counterclockwise():
+    out = np.empty(1, dtype=complex)
+    wake_velocity_at(np.array([1.0 + 0j]), np.array([0j]), np.array([2 * np.pi]), 1,
+                     np.array([0.0]), out)
+    u, v = out[0].real, -out[0].imag
+    assert abs(u) < 1e-15 and abs(v - 1.0) < 1e-15
+
+
+def test_remainder_matrix_smooth_and_diagonal():
+    m = 17
+    a = ch.nodes(m)
+    Z = a + 0.3j * (1 - a**2)
+    D = ch.diff_matrix(m)
+    Za, Zaa = D @ Z, D @ (D @ Z)
+    R = np.empty((m, m), dtype=complex)
+    remainder_matrix(Z, Za, Zaa, a, R)
+    i, j = 5, 6
+    assert np.isclose(R[i, j], 1 / (Z[i] - Z[j]) - 1 / (Za[i] * (a[i] - a[j])), rtol=1e-12)
+    # diagonal = limit of the off-diagonal expression
+    h = 1e-5
+    x = a[i] + h
+    zx = np.polyval(np.polyfit(a, Z.imag, m - 1), x) * 1j + x
+    lim = 1 / (Z[i] - zx) - 1 / (Za[i] * (a[i] - x))
+    assert abs(R[i, i] - lim) < 1e-3
+
+
+def test_sheet_velocity_quadrature_matches_numpy(rng):
+    m = 9
+    a = ch.nodes(m)
+    Zn = a + 0.1j * (1 - a**2)
+    q = rng.normal(size=m)
+    w = ch.weights_cheb(m)
+    z = np.array([2.0 + 0.5j, -0.3 - 1.0j])
+    d2 = np.array([0.04, 0.01])
+    out = np.empty(2, dtype=complex)
+    sheet_velocity_at(z, Zn, w, q, d2, out)
+    d = z[:, None] - Zn[None, :]
+    ref = (w * q * np.conj(d) / (np.abs(d) ** 2 + d2[:, None])).sum(axis=1) / (2j * np.pi)
+    assert np.allclose(out, ref, rtol=1e-13)
+
+
+def test_coarsening_conserves_circulation_and_first_moment(rng):
+    n = 200
+    zw = np.cumsum(np.full(n, 0.01)) + 1.0 + 0.01j * rng.normal(size=n)
+    zw = zw[::-1].copy()          # oldest (farthest) first
+    gw = rng.uniform(0.1, 1.0, size=n) * np.where(np.arange(n) % 50 < 25, 1, -1)
+    uw = rng.normal(size=n) + 1j * rng.normal(size=n)
+    up = uw.copy()
+    G0, M0 = gw.sum(), (gw * zw).sum()
+    z_newest, g_newest = zw[-1], gw[-1]
+    nw, nmerge, _ = coarsen(zw, gw, uw, up, n, 1.0 + 0j, 0.5, 0.05)
+    assert nmerge > 0 and nw == n - nmerge
+    assert abs(gw[:nw].sum() - G0) < 1e-12
+    assert abs((gw[:nw] * zw[:nw]).sum() - M0) < 1e-11
+    # the newest element (at the trailing edge) is never merged
+    assert zw[nw - 1] == z_newest and gw[nw - 1] == g_newest
