@@ -130,6 +130,16 @@ def steady_table(path):
     pd.DataFrame(rows).to_csv(path, index=False)
 
 
+@pytest.fixture(autouse=True)
+def _low_dpi():
+    """Figures are drawn in full; only the PNG resolution is lowered to keep tests fast."""
+    import matplotlib.pyplot as plt
+    old = plt.rcParams["savefig.dpi"]
+    plt.rcParams["savefig.dpi"] = 40
+    yield
+    plt.rcParams["savefig.dpi"] = old
+
+
 @pytest.fixture(scope="module")
 def data(tmp_path_factory):
     d = tmp_path_factory.mktemp("synthetic")
@@ -144,6 +154,15 @@ def data(tmp_path_factory):
     return d
 
 
+def _steady_file(d, spec):
+    """A synthetic steady file with the spec's (R3, T0, A), written once per data folder."""
+    path = d / f"steady_R3{spec['R3']}_T0{spec['T0']}_A{spec['A']}.h5"
+    if not path.exists():
+        write_steady(path, R3=float(spec["R3"]), T0=float(spec["T0"]), A=float(spec["A"]),
+                     nt=12)
+    return path
+
+
 def _inputs(name, d):
     """Panels of config/figures.yaml with synthetic files in place of the real results."""
     spec = yaml.safe_load((ROOT / "config" / "figures.yaml").read_text())[name]
@@ -151,7 +170,7 @@ def _inputs(name, d):
     inputs = {}
     for j, (panel, runs) in enumerate(spec["panels"].items()):
         if runs[0]["kind"] == "steady":
-            inputs[panel] = [str(d / ("steady_A0.h5" if runs[0]["A"] == 0 else "steady.h5"))] * len(runs)
+            inputs[panel] = [str(_steady_file(d, r)) for r in runs]
         else:
             inputs[panel] = [str(cycle[(j + k) % len(cycle)]) for k in range(len(runs))]
     tables = {k: str(d / f"{k}.csv") for k in ("runs", "steady")}
@@ -169,13 +188,24 @@ def test_figure_renders(name, data, tmp_path):
     mod = importlib.import_module(f"figures.{spec['module']}")
     out = tmp_path / f"{name}.png"
     mod.make(inputs, tables, str(out))
-    assert out.stat().st_size > 5000
+    assert out.stat().st_size > 2000
     assert out.with_suffix(".pdf").stat().st_size > 1000
 
 
 @pytest.mark.parametrize("name", [f for f in FIGURES if f not in ("fig01", "fig03", "fig17")])
-def test_figure_quick_preset(name, data, tmp_path):
-    """Only the first run of each panel exists, tables are empty: the figure still renders."""
+def test_figure_quick_preset(name, data, tmp_path, monkeypatch):
+    """Only the first run of each panel exists, tables are empty: the figure still renders.
+
+    (PNG only here: the PDF path is covered by test_figure_renders.)"""
+    import matplotlib.pyplot as plt
+    from figures import style
+
+    def png_only(fig, output):
+        fig.savefig(output, format="png")
+        plt.close(fig)
+        return Path(output)
+
+    monkeypatch.setattr(style, "save", png_only)
     spec, inputs, _ = _inputs(name, data)
     inputs = {k: v[:1] for k, v in inputs.items()}
     empty = tmp_path / "empty.csv"
@@ -183,7 +213,7 @@ def test_figure_quick_preset(name, data, tmp_path):
     mod = importlib.import_module(f"figures.{spec['module']}")
     out = tmp_path / f"{name}.png"
     mod.make(inputs, {"runs": str(empty), "steady": str(empty)}, str(out))
-    assert out.stat().st_size > 5000
+    assert out.stat().st_size > 2000
 
 
 def test_missing_files_render_placeholders(data, tmp_path):
@@ -191,7 +221,7 @@ def test_missing_files_render_placeholders(data, tmp_path):
     inputs = {k: [str(tmp_path / "nope.h5")] for k in "abcde"}
     out = tmp_path / "f7.png"
     fig07_examples.make(inputs, {}, str(out))
-    assert out.stat().st_size > 5000
+    assert out.stat().st_size > 2000
 
 
 def test_save_is_byte_stable(tmp_path):

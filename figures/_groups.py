@@ -1,0 +1,81 @@
+"""Groups A-J of fig. 8 and Table I, by one documented rule.
+
+Input: the usable tack runs of the sweep (runs.csv rows with t_reached >= 150, the paper's
+rule, `solver.diagnostics.T_MIN_USABLE`), each with y_dist and the flip class of
+`solver.diagnostics.classify_flip`. Rule, in this order:
+
+* J: flip == 'flipped' (settled on the mirror side over [t_f/2, t_f]);
+* I: flip == 'indeterminate' and y_dist < Y_SPLIT (still oscillating at t_f but on
+  average close to the flipped shape: the paper's R1 = 100 group I, counted as flipped);
+* E: flip == 'indeterminate' and y_dist >= Y_SPLIT (oscillating at t_f, on average far
+  from the flipped shape: the paper's R1 = 100 group E);
+* A, B, C, D, F, G, H: flip == 'not_flipped', by the (R3, A, T0) family the paper's text
+  gives each letter: A (10, 5, 0.01), B (10, 5, 0.1), C (10, 5, 1), D (10, 10, 0.01),
+  F (10, 10, 0.1), G (100, 5, 0.01), H (100, 5, 0.1); a not-flipped run of any other
+  family joins the letter whose median log10(y_dist) is nearest to its own.
+
+"Flipped" in Table I means groups I and J, as in the paper's caption.
+"""
+import numpy as np
+import pandas as pd
+
+from . import _common
+
+T_MIN = 150.0
+Y_SPLIT = 0.1
+LETTERS = "ABCDEFGHIJ"
+FAMILIES = {"A": (10, 5, 0.01), "B": (10, 5, 0.1), "C": (10, 5, 1.0), "D": (10, 10, 0.01),
+            "F": (10, 10, 0.1), "G": (100, 5, 0.01), "H": (100, 5, 0.1)}
+
+
+def _truthy(s):
+    return s.astype(str).str.strip().str.lower().isin(["true", "1", "yes"])
+
+
+def usable_sweep(df, t_min=T_MIN):
+    """Rows of runs.csv that enter the statistics: sweep runs (when marked) with t_reached >= t_min."""
+    if df.empty:
+        return df
+    sel = np.ones(len(df), dtype=bool)
+    if "sweep" in df.columns:
+        sel &= _truthy(df["sweep"]).to_numpy()
+    else:
+        sig = _common.column(df, "sigma", 0.0)
+        ch = _common.column(df, "chord", 2.0)
+        sel &= (np.nan_to_num(sig) == 0.0) & (np.nan_to_num(ch, nan=2.0) == 2.0)
+    sel &= _common.column(df, "t_reached") >= t_min
+    return df[sel]
+
+
+def assign(df):
+    """Group letter of every row of `df` (a Series aligned with df.index)."""
+    if df.empty:
+        return pd.Series([], dtype=object)
+    flip = df.get("flip", pd.Series(["indeterminate"] * len(df), index=df.index)).astype(str)
+    yd = pd.Series(_common.column(df, "y_dist"), index=df.index)
+    R3, A, T0 = (_common.column(df, k) for k in ("R3", "A", "T0"))
+    out = pd.Series([""] * len(df), index=df.index, dtype=object)
+    out[flip == "flipped"] = "J"
+    ind = flip == "indeterminate"
+    out[ind & (yd < Y_SPLIT)] = "I"
+    out[ind & ~(yd < Y_SPLIT)] = "E"
+    nf = (flip == "not_flipped").to_numpy()
+    for letter, (r3, a, t0) in FAMILIES.items():
+        fam = nf & np.isclose(R3, r3) & np.isclose(A, a) & np.isclose(T0, t0)
+        out[fam] = letter
+    rest = nf & (out == "").to_numpy()
+    if rest.any():
+        logy = np.log10(np.clip(yd.to_numpy(), 1e-12, None))
+        med = {L: np.median(logy[(out == L).to_numpy()]) for L in FAMILIES
+               if (out == L).any()}
+        if not med:
+            med = {L: np.log10(v) for L, v in (("A", 2.7), ("D", 1.29), ("G", 0.5))}
+        for i in np.nonzero(rest)[0]:
+            out.iloc[i] = min(med, key=lambda L: abs(med[L] - logy[i]))
+    out[out == ""] = "E"
+    return out
+
+
+def flipped(groups):
+    """True for the groups the paper counts as flipped (I and J)."""
+    return groups.isin(["I", "J"])
