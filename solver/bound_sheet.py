@@ -15,15 +15,26 @@ from .wake import INV_2PI_I, blob
 
 
 @jit
-def remainder_matrix(Z, Za, Zaa, alpha, R):
-    """R[i, j] = 1/(Z_i - Z_j) - 1/(Za_i (alpha_i - alpha_j)); diagonal Zaa_i/(2 Za_i^2)."""
+def remainder_matrix(Z, Za, Zaa, inv_da, R):
+    """R[i, j] = 1/(Z_i - Z_j) - 1/(Za_i (alpha_i - alpha_j)); diagonal Zaa_i/(2 Za_i^2).
+
+    inv_da[i, j] = 1/(alpha_i - alpha_j) is precomputed; reciprocals in real arithmetic."""
     m = Z.size
     for i in range(m):
+        za = Za[i]
+        r2 = za.real * za.real + za.imag * za.imag
+        izr = za.real / r2
+        izi = -za.imag / r2
         for j in range(m):
             if i == j:
-                R[i, j] = Zaa[i] / (2.0 * Za[i] * Za[i])
+                R[i, j] = Zaa[i] * (izr + 1j * izi) ** 2 * 0.5
             else:
-                R[i, j] = 1.0 / (Z[i] - Z[j]) - 1.0 / (Za[i] * (alpha[i] - alpha[j]))
+                d = Z[i] - Z[j]
+                dr = d.real
+                di = d.imag
+                s = 1.0 / (dr * dr + di * di)
+                c = inv_da[i, j]
+                R[i, j] = (dr * s - izr * c) + 1j * (-di * s - izi * c)
 
 
 @jit

@@ -7,18 +7,21 @@ shed circulation, computes [p] and returns the residual of
 at the interior nodes. Time derivatives are variable-step BDF2:
     d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}.
 Argument bundles (numba tuples):
-    ops  = (alpha, sq, D, P, G, wcheb, top)
+    ops  = (alpha, sq, D, P, G, wcheb, top, inv_da)    inv_da[i, j] = 1/(alpha_i - alpha_j), 0 on the diagonal
     hist = (a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2)       time history of zeta, d_t zeta, Gamma(alpha)
     wake = (zw, gw, d2w, nw, d2new, place, dt)            free sheet at t^{n+1} (d2: squared blob radii)
     phys = (R1, R3, T0)
     work = (Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs)
+The free-sheet velocity at the nodes, W = work[9], is an input: the stepper evaluates it
+once per step at the predicted node positions (the free sheet is explicit anyway; the
+difference from evaluating it at the converged positions is O(h^3) per step).
 """
 import numpy as np
 
 from ._jit import jit
 from .bound_sheet import assemble, mean_tangential_velocity, remainder_matrix
 from .forces import pressure_jump
-from .wake import INV_2PI_I, blob, wake_velocity_at
+from .wake import INV_2PI_I, blob
 
 
 def make_work(m):
@@ -34,7 +37,7 @@ def make_work(m):
 @jit
 def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     """Residual F(u) (length 2(m-2)); fills `work`. Returns (Gamma_new, z_new)."""
-    alpha, sq, D, P, G, wcheb, top = ops
+    alpha, sq, D, P, G, wcheb, top, inv_da = ops
     a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2 = hist
     zw, gw, d2w, nw, d2new, place, dt = wake
     R1, R3, T0 = phys
@@ -68,13 +71,8 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
             Zt[i] = 0j
             Ztt[i] = 0j
         tau[i] = (Zt[i] * np.conj(shat[i])).real
-    # flow
-    remainder_matrix(Z, Za, Zaa, alpha, R)
-    if unsteady:
-        wake_velocity_at(Z, zw, gw, nw, d2w, W)
-    else:
-        for i in range(m):
-            W[i] = 0j
+    # flow; W (free-sheet velocity at the nodes) is set by the caller once per step
+    remainder_matrix(Z, Za, Zaa, inv_da, R)
     znew = zte + place * dt * shat[m - 1]
     for i in range(m):
         Kn[i] = blob(Z[i] - znew, d2new) * INV_2PI_I if unsteady else 0j

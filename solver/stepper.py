@@ -19,7 +19,7 @@ from . import chebyshev as ch
 from .bound_sheet import sheet_velocity_at
 from .forces import forces
 from .membrane import evaluate, jacobian, make_work, newton
-from .wake import blob_radii, coarsen, wake_self_velocity
+from .wake import blob_radii, coarsen, wake_self_velocity, wake_velocity_at
 
 STARTING_VORTEX_DISTANCE = 1.0e4
 
@@ -67,8 +67,12 @@ def operators(m):
     a = ch.nodes(m)
     sq = np.sqrt(np.clip(1.0 - a * a, 0.0, None))
     sq[0] = sq[-1] = 0.0
+    da = a[:, None] - a[None, :]
+    np.fill_diagonal(da, 1.0)
+    inv_da = 1.0 / da
+    np.fill_diagonal(inv_da, 0.0)
     return (a, sq, ch.diff_matrix(m), ch.pv_matrix(m), ch.circulation_matrix(m),
-            ch.weights_cheb(m), ch.top_mode_row(m))
+            ch.weights_cheb(m), ch.top_mode_row(m), inv_da)
 
 
 def bdf2_coefficients(h, h_prev):
@@ -145,6 +149,23 @@ class Membrane:
     def _phys(self):
         return (self.R1, self.R3, self.T0)
 
+    def set_grid(self, dt, n):
+        """Precompute the trailing-edge positions on the step grid t + k dt, k = 0..n."""
+        if self.shape is None:
+            tg = self.t + dt * np.arange(n + 1)
+            self._grid = (self.t, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
+
+    def _te(self, t):
+        if self.shape is not None:
+            return complex(self.shape(t)[-1])
+        g = getattr(self, "_grid", None)
+        if g is not None:
+            k = (t - g[0]) / g[1]
+            kr = int(round(k))
+            if abs(k - kr) < 1e-7 and 0 <= kr < g[2].size:
+                return complex(g[2][kr])
+        return complex(self.kin.te_position(t))
+
     def _radii(self, zte):
         n = self.num
         blob_radii(self.zw, self.nw, zte, n.delta, n.taper, n.delta0, self.d2w)
@@ -199,18 +220,23 @@ class Membrane:
         w = 1.0 if self.h_prev is None else h / self.h_prev
         self.zw[:nw] += h * ((1 + 0.5 * w) * self.uw[:nw] - 0.5 * w * self.uw_prev[:nw])
         t1 = self.t + h
-        zte = complex(self.kin.te_position(t1)) if self.shape is None else complex(self.shape(t1)[-1])
+        zte = self._te(t1)
         self._radii(zte)
         a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
         hist = (a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, self.Gam1, self.Gam2)
+        W = self.work[9]
         if self.shape is not None:
             Zp = np.asarray(self.shape(t1), dtype=np.complex128)
+            wake_velocity_at(Zp, self.zw, self.gw, nw, self.d2w, W)
             F = np.empty(2 * (m - 2))
             gnew, znew = evaluate(self._unknowns(Zp), zte, self.ops, hist, self._wake_tuple(h),
                                   self._phys(), True, self.work, F)
             status, its, nj = 0, 0, 0
         else:
-            u = self._unknowns(self._predict(h))
+            Zpred = self._predict(h)
+            Zpred[-1] = zte
+            wake_velocity_at(Zpred, self.zw, self.gw, nw, self.d2w, W)
+            u = self._unknowns(Zpred)
             if self.jac_h != a0:
                 self.have_jac = False
             status, its, nj, gnew, znew = newton(
@@ -277,6 +303,7 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0):
     dt = sim.num.dt
     nsave = int(round(save_dt / dt))
     n_total = int(round((t_end - sim.t) / dt))
+    sim.set_grid(dt, n_total)
     frames = []
     wall0 = time.perf_counter()
     f = sim.frame()

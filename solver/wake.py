@@ -35,24 +35,44 @@ def blob_radii(zw, nw, z_te, delta, taper, delta0, d2):
 @jit
 def wake_velocity_at(z, zw, gw, nw, d2, out):
     """out[i] = conjugate velocity induced at z[i] by the first nw wake elements."""
+    c = 1.0 / (2.0 * np.pi)
     for i in range(z.size):
-        acc = 0j
+        xr = z[i].real
+        xi = z[i].imag
+        ar = 0.0
+        ai = 0.0
         for k in range(nw):
-            acc += gw[k] * blob(z[i] - zw[k], d2[k])
-        out[i] = acc * INV_2PI_I
+            dx = xr - zw[k].real
+            dy = xi - zw[k].imag
+            s = gw[k] * c / (dx * dx + dy * dy + d2[k])
+            ar -= dy * s
+            ai -= dx * s
+        out[i] = ar + 1j * ai
 
 
 @jit
 def wake_self_velocity(zw, gw, nw, d2, out):
     """out[k] = conjugate velocity at element k induced by the other elements (blob BR)."""
+    # conj(d)/(|d|^2 + d2)/(2 pi i) = (-dy - i dx)/(2 pi (|d|^2 + d2)), in real arithmetic;
+    # the pair kernel is antisymmetric, so each pair is computed once.
+    ur = np.zeros(nw)
+    ui = np.zeros(nw)
+    c = 1.0 / (2.0 * np.pi)
     for k in range(nw):
-        out[k] = 0j
-    for k in range(nw):
+        xk = zw[k].real
+        yk = zw[k].imag
         for l in range(k + 1, nw):
-            v = blob(zw[k] - zw[l], 0.5 * (d2[k] + d2[l])) * INV_2PI_I
-            # blob(-d) = -blob(d): the pair interaction is antisymmetric.
-            out[k] += gw[l] * v
-            out[l] -= gw[k] * v
+            dx = xk - zw[l].real
+            dy = yk - zw[l].imag
+            s = c / (dx * dx + dy * dy + 0.5 * (d2[k] + d2[l]))
+            vr = -dy * s
+            vi = -dx * s
+            ur[k] += gw[l] * vr
+            ui[k] += gw[l] * vi
+            ur[l] -= gw[k] * vr
+            ui[l] -= gw[k] * vi
+    for k in range(nw):
+        out[k] = ur[k] + 1j * ui[k]
 
 
 @jit

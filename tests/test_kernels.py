@@ -41,7 +41,11 @@ def test_remainder_matrix_smooth_and_diagonal():
     D = ch.diff_matrix(m)
     Za, Zaa = D @ Z, D @ (D @ Z)
     R = np.empty((m, m), dtype=complex)
-    remainder_matrix(Z, Za, Zaa, a, R)
+    da = a[:, None] - a[None, :]
+    np.fill_diagonal(da, 1.0)
+    inv_da = 1.0 / da
+    np.fill_diagonal(inv_da, 0.0)
+    remainder_matrix(Z, Za, Zaa, inv_da, R)
     i, j = 5, 6
     assert np.isclose(R[i, j], 1 / (Z[i] - Z[j]) - 1 / (Za[i] * (a[i] - a[j])), rtol=1e-12)
     # diagonal = limit of the off-diagonal expression
