@@ -3,7 +3,8 @@
 # Each claim: id, where (section / figure / table of the paper), text (the paper's words),
 # paper (its value), check (the function of figures/paper_check.py that computes ours),
 # compare (how ours and theirs are judged: exact, abs:<tol>, rel:<tol>, le:<bound>,
-# ge:<bound>, true), and optional args passed to the check.
+# ge:<bound>, true), and optional args passed to the check (the paper's own thresholds
+# and the run filters a claim is about).
 
 table1:
   # Table I: mean(y_dist) (a, c) and percentage of cases in groups I and J (b, d),
@@ -52,7 +53,8 @@ claims:
     where: "sec. 4"
     text: "This mostly occurred at large R1 (10^2) with small Delta t (10) and small xi (-0.2 and 0)"
     paper: "> 0.5 of the failures at R1 = 100, Delta t = 10, xi <= 0"
-    check: failed_fraction_R1_100_dt10_xi_le0
+    check: failed_fraction
+    args: {t: 150, R1: 100, tack_time: 10, xi_max: 0}
     compare: ge:0.5
   - id: n_analysed
     where: "sec. 4"
@@ -109,6 +111,7 @@ claims:
     text: "the second group ... has mean(y_dist) ~ 0.4-2.7 and only 0-15% of the membranes flipping"
     paper: "every cell is either 100% flipped with mean y_dist < 0.05, or <= 15% flipped with mean y_dist in [0.4, 2.7]"
     check: table1_two_groups
+    args: {small: 0.05, lo: 0.4, hi: 2.7, pct_max: 15}
     compare: "true"
   - id: monotone_flipping
     where: "sec. 4, table I"
@@ -162,17 +165,23 @@ claims:
     check: n_flipped_slack
     args: {chord: 1.9}
     compare: exact
+  - id: n_table1_cells_agree
+    where: "table I"
+    text: "Table I's 36 cells (each also listed above)"
+    paper: 36
+    check: n_table1_agree
+    compare: exact
   - id: overshoot_flips
     where: "sec. 6.3, fig. 14, conclusions"
     text: "This overshoot parameter, in all but one example, caused the non-flipped membranes to flip"
     paper: 1
-    check: n_overshoot_not_flipped
-    args: {T0: 0.01}
+    check: n_not_flipped
+    args: {R3: 100, T0: 0.01, A: 5, tack_time: 10, xi: 0, sigma_min: 0.2}
     compare: exact
   - id: overshoot_T0_1_flips
     where: "sec. 6.3, fig. 15"
     text: "membranes now flip even when sigma = 0"
     paper: 0
-    check: n_overshoot_not_flipped_all
-    args: {T0: 1.0}
+    check: n_not_flipped
+    args: {R3: 100, T0: 1.0, A: 5, tack_time: 10, xi: 0, R1_in: [0.1, 10], sigma_min: 0}
     compare: exact

@@ -234,3 +234,34 @@ def test_save_is_byte_stable(tmp_path):
         p = style.save(fig, tmp_path / f"s{k}.png")
         outs.append((p.read_bytes(), p.with_suffix(".pdf").read_bytes()))
     assert outs[0] == outs[1]
+
+
+def test_paper_check_report(data, tmp_path):
+    from figures import paper_check, table1
+    table1.make(data / "runs.csv", tmp_path / "t1.csv", tmp_path / "t1.md", tmp_path / "t1.tex")
+    tables = {"runs": str(data / "runs.csv"), "steady": str(data / "steady.csv"),
+              "table1": str(tmp_path / "t1.csv")}
+    rows = paper_check.make(tables, tmp_path / "paper_check.md")
+    ref = yaml.safe_load((ROOT / "config" / "paper_reference.yaml").read_text())
+    assert len(rows) == len(ref["claims"]) + 36
+    by_id = {r["id"]: r for r in rows}
+    assert by_id["A20_always_flips"]["ours"] == 100.0
+    assert by_id["A20_always_flips"]["verdict"] == "agree"
+    assert by_id["n_failed"]["ours"] == 1 and by_id["n_failed"]["verdict"] == "differ"
+    assert by_id["T0_star"]["ours"] == 1.75
+    assert by_id["slack_C15_never_flips"]["verdict"] == "untested"
+    md = (tmp_path / "paper_check.md").read_text()
+    assert "| n_failed |" in md and "**agree**" in md and "**differ**" in md
+
+
+def test_paper_check_without_tables(tmp_path):
+    from figures import paper_check
+    rows = paper_check.make({}, tmp_path / "pc.md")
+    assert rows and all(r["verdict"] == "untested" for r in rows)
+
+
+def test_movie(data, tmp_path):
+    pytest.importorskip("imageio_ffmpeg")
+    from figures import movies
+    out = movies.make_movie(data / "flip.h5", tmp_path / "m.mp4", max_frames=12)
+    assert Path(out).stat().st_size > 1000

@@ -1,0 +1,386 @@
+"""results/paper_check.md: every quantitative statement of the paper our tables can test.
+
+The statements, the paper's values and the rule that judges each one come from
+config/paper_reference.yaml (`claims`, plus the 36 cells of Table I); what we compute lives
+here, one small function per kind of claim (the `check` names of the YAML), each taking
+the tables (runs.csv, steady.csv, table1.csv as DataFrames) and the claim's `args`.
+A claim whose data are missing (e.g. the quick preset's short runs never reach t = 150)
+is reported as 'untested', not as agreement.
+"""
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import _common, _groups, table1
+
+TIMES = ("t1", "t2", "t3")
+DYN_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi")
+
+
+# --- helpers ---------------------------------------------------------------------------
+
+def _sweep(tabs):
+    df = tabs["runs"]
+    if df.empty:
+        return df
+    if "sweep" in df.columns:
+        return df[_groups._truthy(df["sweep"]).to_numpy()]
+    sig = np.nan_to_num(_common.column(df, "sigma", 0.0))
+    ch = np.nan_to_num(_common.column(df, "chord", 2.0), nan=2.0)
+    return df[(sig == 0.0) & (ch == 2.0)]
+
+
+def _usable(tabs):
+    df = _sweep(tabs)
+    return df[_common.column(df, "t_reached") >= _groups.T_MIN] if len(df) else df
+
+
+def _with_groups(df):
+    df = df.copy()
+    df["group"] = _groups.assign(df).to_numpy() if len(df) else []
+    df["flipped_IJ"] = df["group"].isin(["I", "J"])
+    return df
+
+
+def _pairs(df, vary):
+    """Rows of df joined with the rows that differ only in `vary` (suffixes _a, _b)."""
+    keys = [k for k in DYN_KEYS if k != vary and k in df.columns]
+    d = df.copy()
+    for k in keys:
+        d[k] = _common.column(d, k).round(8)
+    return d.merge(d, on=keys, suffixes=("_a", "_b"))
+
+
+def _none_if_empty(df, value):
+    return None if len(df) == 0 else value
+
+
+# --- checks (names used by config/paper_reference.yaml) ----------------------------------
+
+def n_sweep(tabs):
+    return _none_if_empty(_sweep(tabs), int(len(_sweep(tabs))))
+
+
+def n_failed_before(tabs, t):
+    df = _sweep(tabs)
+    return _none_if_empty(df, int((_common.column(df, "t_reached") < t).sum()))
+
+
+def failed_fraction(tabs, t, R1, tack_time, xi_max):
+    df = _sweep(tabs)
+    f = df[_common.column(df, "t_reached") < t] if len(df) else df
+    if len(f) == 0:
+        return None
+    sel = (np.isclose(_common.column(f, "R1"), R1) & np.isclose(_common.column(f, "tack_time"), tack_time)
+           & (_common.column(f, "xi") <= xi_max + 1e-12))
+    return float(sel.mean())
+
+
+def n_usable(tabs):
+    df = _sweep(tabs)
+    return _none_if_empty(df, int(len(_usable(tabs))))
+
+
+def n_usable_below(tabs, t):
+    df = _usable(tabs)
+    return _none_if_empty(df, int((_common.column(df, "t_reached") < t).sum()))
+
+
+def n_flipped(tabs):
+    df = _usable(tabs)
+    return _none_if_empty(df, int(_with_groups(df)["flipped_IJ"].sum()))
+
+
+def _faster_count(df, vary, b_pred):
+    """Flipped runs 'a' that are faster (by at least one flip-time measure) than a flipped
+    partner 'b' differing only in `vary`, with b_pred(b, a) selecting the partners."""
+    df = _with_groups(df)
+    df = df[df["flipped_IJ"]]
+    if len(df) == 0:
+        return 0
+    p = _pairs(df, vary)
+    p = p[b_pred(p[f"{vary}_b"], p[f"{vary}_a"])]
+    if len(p) == 0:
+        return 0
+    slower = np.zeros(len(p), dtype=bool)
+    for k in TIMES:
+        slower |= (_common.column(p, f"{k}_b") > _common.column(p, f"{k}_a"))
+    p = p[slower]
+    return int(p.drop_duplicates(subset=[c for c in p.columns if c.endswith("_a")]).shape[0])
+
+
+def n_faster_smaller_A(tabs):
+    """Flipped runs at a smaller A that flip faster (by >= 1 measure) than a flipped partner
+    with the same other five parameters at a larger A (sec. 6.1)."""
+    df = _usable(tabs)
+    if len(df) == 0:
+        return None
+    return _faster_count(df, "A", lambda b, a: b > a)
+
+
+def n_slower_dt10(tabs):
+    """Flipped runs with tack_time 10 slower (by >= 1 measure) than their flipped tack_time
+    80 partner (sec. 6.2)."""
+    df = _usable(tabs)
+    if len(df) == 0:
+        return None
+    df = _with_groups(df)
+    df = df[df["flipped_IJ"]]
+    if len(df) == 0:
+        return 0
+    p = _pairs(df, "tack_time")
+    p = p[np.isclose(p["tack_time_a"], 10) & np.isclose(p["tack_time_b"], 80)]
+    worse = np.zeros(len(p), dtype=bool)
+    for k in TIMES:
+        worse |= _common.column(p, f"{k}_a") > _common.column(p, f"{k}_b")
+    return int(worse.sum())
+
+
+def _flip_a_not_b(tabs, a, b):
+    df = _usable(tabs)
+    if len(df) == 0:
+        return None
+    p = _pairs(_with_groups(df), "tack_time")
+    p = p[np.isclose(p["tack_time_a"], a) & np.isclose(p["tack_time_b"], b)]
+    return int((p["flipped_IJ_a"] & ~p["flipped_IJ_b"]).sum())
+
+
+def n_flip_dt10_not_dt80(tabs):
+    return _flip_a_not_b(tabs, 10, 80)
+
+
+def n_flip_dt80_not_dt10(tabs):
+    return _flip_a_not_b(tabs, 80, 10)
+
+
+def pct_flipped_at(tabs, A):
+    df = _usable(tabs)
+    df = df[np.isclose(_common.column(df, "A"), A)] if len(df) else df
+    return _none_if_empty(df, 100.0 * float(_with_groups(df)["flipped_IJ"].mean()) if len(df) else None)
+
+
+def _ours_table1(tabs):
+    t = tabs.get("table1")
+    if t is None or t.empty or "n_runs" not in t.columns:
+        t = table1.compute(tabs["runs"])
+    return t[_common.column(t, "n_runs") > 0]
+
+
+def table1_two_groups(tabs, small, lo, hi, pct_max):
+    t = _ours_table1(tabs)
+    if len(t) == 0:
+        return None
+    m, p = _common.column(t, "mean_y_dist"), _common.column(t, "pct_flipped")
+    ok = ((p >= 100 - 1e-9) & (m < small)) | ((p <= pct_max) & (m >= lo) & (m <= hi))
+    return bool(ok.all())
+
+
+def table1_monotonicity_violations(tabs):
+    t = _ours_table1(tabs)
+    if len(t) == 0:
+        return None
+    val = {(r.R3, round(r.T0, 8), r.A): r.pct_flipped for r in t.itertuples()}
+    n = 0
+    for (R3, T0, A), v in val.items():
+        for other in ((R3, T0, 2 * A), (R3 * 10, T0, A),
+                      (R3, round(T0 * 10, 8), A)):
+            w = val.get(other)
+            if w is not None and np.isfinite(v) and np.isfinite(w) and w < v - 1e-9:
+                n += 1
+    return n
+
+
+def n_initial_shapes(tabs):
+    df = _sweep(tabs)
+    if len(df) == 0:
+        return None
+    keys = np.round(np.c_[_common.column(df, "R3"), _common.column(df, "T0"),
+                          _common.column(df, "A")], 8)
+    return int(len({tuple(k) for k in keys}))
+
+
+def _steady(tabs):
+    df = tabs["steady"]
+    if df.empty:
+        return df
+    if "status" in df.columns:
+        df = df[df["status"].astype(str) == "completed"]
+    return df
+
+
+def T0_threshold(tabs, ydefl_zero):
+    """Smallest T0 from which on every A = 0 steady shape (R3 = 10) is flat."""
+    df = _steady(tabs)
+    if len(df) == 0:
+        return None
+    df = df[np.isclose(_common.column(df, "A"), 0.0) & np.isclose(_common.column(df, "R3"), 10.0)]
+    if len(df) == 0:
+        return None
+    d = df.assign(T0n=_common.column(df, "T0"), yd=np.abs(_common.column(df, "y_defl")))
+    d = d.sort_values("T0n")
+    flat = (d["yd"] < ydefl_zero).to_numpy()
+    if not flat.any():
+        return None
+    k = len(flat)
+    while k > 0 and flat[k - 1]:
+        k -= 1
+    return float(d["T0n"].iloc[k]) if k < len(flat) else None
+
+
+def max_steady_drag_ratio(tabs):
+    df = _steady(tabs)
+    if len(df) == 0:
+        return None
+    L, D = _common.column(df, "lift"), _common.column(df, "drag")
+    ok = np.isfinite(L) & np.isfinite(D) & (np.abs(L) > 1e-6) & (_common.column(df, "A") > 0)
+    return float(np.max(np.abs(D[ok] / L[ok]))) if ok.any() else None
+
+
+def les_monotonicity_violations(tabs):
+    df = _steady(tabs)
+    if len(df) == 0:
+        return None
+    les = {}
+    for r3, t0, a, L, L0 in zip(*(_common.column(df, k) for k in ("R3", "T0", "A", "lift", "lift_noLES"))):
+        les[(r3, round(t0, 8), a)] = L - L0
+    n = 0
+    for (R3, T0, A), v in les.items():
+        for B in (10.0, 20.0):
+            w = les.get((R3, T0, B))
+            if B > A > 0 and w is not None and np.isfinite(v) and np.isfinite(w) and w < v:
+                n += 1
+    return n
+
+
+def lift_R3_order(tabs, T0):
+    df = _steady(tabs)
+    if len(df) == 0:
+        return None
+    out = []
+    for A in (5, 10, 20):
+        sel = np.isclose(_common.column(df, "T0"), T0) & np.isclose(_common.column(df, "A"), A)
+        L10 = _common.column(df[sel & np.isclose(_common.column(df, "R3"), 10)], "lift")
+        L100 = _common.column(df[sel & np.isclose(_common.column(df, "R3"), 100)], "lift")
+        if L10.size and L100.size:
+            out.append(L10[0] > L100[0])
+    return bool(all(out)) if out else None
+
+
+def n_flipped_slack(tabs, chord):
+    df = tabs["runs"]
+    if df.empty:
+        return None
+    df = df[np.isclose(_common.column(df, "chord", 2.0), chord)
+            & (_common.column(df, "t_reached") >= _groups.T_MIN)]
+    return _none_if_empty(df, int(_with_groups(df)["flipped_IJ"].sum()) if len(df) else None)
+
+
+def n_not_flipped(tabs, R3, T0, A, tack_time, xi, sigma_min, R1_in=None):
+    df = tabs["runs"]
+    if df.empty:
+        return None
+    sel = np.ones(len(df), dtype=bool)
+    for k, v in (("R3", R3), ("T0", T0), ("A", A), ("tack_time", tack_time), ("xi", xi)):
+        sel &= np.isclose(_common.column(df, k), v)
+    sel &= np.nan_to_num(_common.column(df, "sigma", 0.0)) >= sigma_min - 1e-12
+    sel &= np.isclose(np.nan_to_num(_common.column(df, "chord", 2.0), nan=2.0), 2.0)
+    if R1_in is not None:
+        sel &= np.isin(np.round(_common.column(df, "R1"), 8), np.round(R1_in, 8))
+    sel &= _common.column(df, "t_reached") >= _groups.T_MIN
+    d = df[sel]
+    if len(d) == 0:
+        return None
+    d = d.drop_duplicates(subset=[c for c in ("R1", "sigma") if c in d.columns])
+    return int((~_with_groups(d)["flipped_IJ"]).sum())
+
+
+def n_table1_agree(tabs):
+    t = tabs.get("table1")
+    if t is None or t.empty or "agree_mean_y_dist" not in t.columns:
+        return None
+    vals = list(t["agree_mean_y_dist"].astype(str)) + list(t["agree_pct_flipped"].astype(str))
+    if all(v in ("", "nan") for v in vals):
+        return None
+    return int(sum(v == "agree" for v in vals))
+
+
+# --- judging and the report -----------------------------------------------------------------
+
+def judge(ours, paper, rule):
+    """'agree', 'differ' or 'untested' for one claim under its `compare` rule."""
+    if ours is None or (isinstance(ours, float) and not math.isfinite(ours)):
+        return "untested"
+    rule = str(rule)
+    kind, _, arg = rule.partition(":")
+    if kind == "true":
+        return "agree" if ours is True else "differ"
+    if kind == "exact":
+        return "agree" if ours == paper else "differ"
+    x = float(ours)
+    if kind == "abs":
+        return "agree" if abs(x - float(paper)) <= float(arg) else "differ"
+    if kind == "rel":
+        return "agree" if abs(x - float(paper)) <= float(arg) * abs(float(paper)) else "differ"
+    if kind == "le":
+        return "agree" if x <= float(arg) else "differ"
+    if kind == "ge":
+        return "agree" if x >= float(arg) else "differ"
+    raise ValueError(f"unknown compare rule {rule!r}")
+
+
+def _fmt(v):
+    if v is None:
+        return "–"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return str(v)
+
+
+def evaluate(tables, reference=table1.REFERENCE):
+    """One dict per claim (the YAML claims, then Table I's 36 cells)."""
+    ref = table1.load_reference(reference)
+    tabs = {k: _common.read_table((tables or {}).get(k)) for k in ("runs", "steady", "table1")}
+    rows = []
+    for c in ref["claims"]:
+        fn = globals()[c["check"]]
+        ours = fn(tabs, **(c.get("args") or {}))
+        rows.append(dict(id=c["id"], where=c["where"], text=c["text"], paper=c["paper"],
+                         ours=ours, verdict=judge(ours, c["paper"], c["compare"]),
+                         rule=c["compare"]))
+    t = tabs["table1"]
+    if t.empty or "paper_mean_y_dist" not in t.columns:
+        t = table1.with_reference(table1.compute(tabs["runs"]), ref)
+    for r in t.itertuples():
+        for q, lab in (("mean_y_dist", "mean(y_dist)"), ("pct_flipped", "% flipped")):
+            ours = getattr(r, q)
+            ours = None if (ours is None or not np.isfinite(ours)) else float(ours)
+            verdict = getattr(r, f"agree_{q}") or "untested"
+            if not isinstance(verdict, str) or verdict in ("", "nan"):
+                verdict = "untested"
+            rows.append(dict(id=f"table1_R3{r.R3:g}_T0{r.T0:g}_A{r.A:g}_{q}",
+                             where="table I", text=f"{lab}, R3 = {r.R3:g}, T0 = {r.T0:g}, A = {r.A:g}°",
+                             paper=getattr(r, f"paper_{q}"), ours=ours, verdict=verdict,
+                             rule="table I tolerance"))
+    return rows
+
+
+def make(tables, out_md, reference=table1.REFERENCE):
+    """Write the paper-vs-ours report (markdown) and return its rows."""
+    rows = evaluate(tables, reference)
+    count = {v: sum(r["verdict"] == v for r in rows) for v in ("agree", "differ", "untested")}
+    lines = ["# Paper check: the paper's quantitative statements against our results", "",
+             f"{len(rows)} statements: {count['agree']} agree, {count['differ']} differ, "
+             f"{count['untested']} untested (no data for them in these tables).", "",
+             "Paper values and comparison rules: `config/paper_reference.yaml`; our values: "
+             "`figures/paper_check.py` from runs.csv, steady.csv and table1.csv.", "",
+             "| id | where | statement | paper | ours | rule | verdict |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        text = str(r["text"]).replace("|", "\\|")
+        lines.append(f"| {r['id']} | {r['where']} | {text} | {_fmt(r['paper'])} | "
+                     f"{_fmt(r['ours'])} | {r['rule']} | **{r['verdict']}** |")
+    Path(out_md).parent.mkdir(parents=True, exist_ok=True)
+    Path(out_md).write_text("\n".join(lines) + "\n")
+    return rows
