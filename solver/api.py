@@ -30,7 +30,7 @@ def _y_defl(Z):
 
 
 def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.0,
-                    progress=True):
+                    progress=True, checkpoint=None, checkpoint_every=120.0):
     """Steady shape at angle of attack -A (paper sec. 3).
 
     1. Ramp Theta(t) = -(1 - exp(-(t/5)^3)) A from the flat membrane at rest (eq. 10),
@@ -49,7 +49,10 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
     a = ch.nodes(m)
     Z0 = a.astype(np.complex128) + 1j * bump * (1.0 - a * a)
     sim = Membrane(R1, R3, T0, kin, num, Z0)
-    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="steady")
+    meta = dict(kind="steady", R1=R1, R3=R3, T0=T0, A=A, bump=bump, **numerics_attrs(num))
+    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="steady",
+                                 checkpoint=checkpoint, checkpoint_every=checkpoint_every,
+                                 meta=meta)
     Zr = sim.Z1.copy()
     lift_ramp = frames[-1]["lift"]
     converged = False
@@ -93,7 +96,8 @@ def initial_state(steady):
 
 
 def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, tf=500.0,
-                  numerics=None, progress=True, initial_path=""):
+                  numerics=None, progress=True, initial_path="", checkpoint=None,
+                  checkpoint_every=120.0):
     """Tacking run from a steady result (paper secs. 4-7).
 
     The membrane starts at rest in the steady shape with the steady bound circulation
@@ -112,7 +116,12 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, 
         Z0 = _resample(Z0, num.m)
     sim = Membrane(R1, R3, T0, kin, num, Z0)
     sim.add_starting_vortex(1.0 + STARTING_VORTEX_DISTANCE)
-    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="tack")
+    meta = dict(kind="tack", R1=R1, R3=R3, T0=T0, A=A, tack_time=tack_time, xi=xi,
+                sigma=sigma, chord=chord, t_i=t_i, Z0=[Z0.real.tolist(), Z0.imag.tolist()],
+                **numerics_attrs(num))
+    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="tack",
+                                 checkpoint=checkpoint, checkpoint_every=checkpoint_every,
+                                 meta=meta)
     attrs = dict(kind="tack", status=status, status_reason=reason,
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
                  tack_time=float(tack_time), xi=float(xi), sigma=float(sigma),

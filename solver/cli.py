@@ -64,6 +64,13 @@ def _add_numerics(p):
                    default=DEFAULTS.save_dt,
                    help=f"interval between saved steps, a multiple of --dt (default {DEFAULTS.save_dt})")
     g.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    c = p.add_argument_group("restart (docs/reliability.md)")
+    c.add_argument("--checkpoint", default=None,
+                   help="checkpoint file (default: OUTPUT.ckpt); if it exists and matches the "
+                        "parameters, the run resumes from it; removed when the run ends")
+    c.add_argument("--checkpoint-every", type=_finite("--checkpoint-every", 0, None, lo_open=True),
+                   default=120.0, help="wall-clock seconds between checkpoints (default 120)")
+    c.add_argument("--no-checkpoint", action="store_true", help="do not write checkpoints")
 
 
 def build_parser():
@@ -153,10 +160,12 @@ def _dispatch(args):
 
     num = _numerics(args)
     out = _check_output(args.output)
+    ckpt = None if args.no_checkpoint else (args.checkpoint or f"{out}.ckpt")
+    restart = dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every)
     if args.command == "steady":
         from .api import simulate_steady
         res = simulate_steady(args.R3, args.T0, args.A, R1=args.R1, tf=args.tf, numerics=num,
-                              bump=args.bump, progress=not args.quiet)
+                              bump=args.bump, progress=not args.quiet, **restart)
     else:
         from .api import simulate_tack
         try:
@@ -175,8 +184,10 @@ def _dispatch(args):
             raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
         res = simulate_tack(steady, args.R1, args.tack_time, xi=args.xi, sigma=args.sigma,
                             chord=args.chord, t_i=args.ti, tf=args.tf, numerics=num,
-                            progress=not args.quiet, initial_path=args.initial)
+                            progress=not args.quiet, initial_path=args.initial, **restart)
     io.write_result(out, res)
+    if ckpt is not None and Path(ckpt).exists():
+        Path(ckpt).unlink()
     if not args.quiet:
         a = res.attrs
         print(f"wrote {out}: status {a['status']}, t_reached {a['t_reached']:g}"

@@ -9,6 +9,8 @@ One step t -> t + h:
 A step that fails (after a fresh Jacobian) is retried as two half steps, down to h/8;
 a run that still cannot go on ends with status 'failed' and keeps its data.
 """
+import json
+import os
 import sys
 import time
 from dataclasses import asdict, dataclass
@@ -131,7 +133,14 @@ class Membrane:
         self.Gam1 = self.work[16].copy()
         self.Gam2 = self.Gam1.copy()
         self.q = self.work[13].copy()
+        self._accept_work()
         self._velocities_of_wake()
+
+    def _accept_work(self):
+        """Copy what frame() needs from the work arrays of the accepted solve."""
+        w = self.work
+        self.acc_sa, self.acc_shat, self.acc_nhat = w[3].copy(), w[4].copy(), w[5].copy()
+        self.acc_p, self.acc_ps = w[18].copy(), w[19].copy()
 
     def add_starting_vortex(self, z):
         """One far element carrying -Gamma_b, so that total circulation is zero (Kelvin)."""
@@ -149,11 +158,11 @@ class Membrane:
     def _phys(self):
         return (self.R1, self.R3, self.T0)
 
-    def set_grid(self, dt, n):
-        """Precompute the trailing-edge positions on the step grid t + k dt, k = 0..n."""
+    def set_grid(self, t0, dt, n):
+        """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n."""
         if self.shape is None:
-            tg = self.t + dt * np.arange(n + 1)
-            self._grid = (self.t, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
+            tg = t0 + dt * np.arange(n + 1)
+            self._grid = (t0, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
 
     def _te(self, t):
         if self.shape is not None:
@@ -259,6 +268,7 @@ class Membrane:
         self.V2, self.V1 = self.V1, Zt
         self.Gam2, self.Gam1 = self.Gam1, self.work[16].copy()
         self.q = self.work[13].copy()
+        self._accept_work()
         self._ensure_capacity()
         self.zw[nw] = znew
         self.gw[nw] = gnew
@@ -284,8 +294,7 @@ class Membrane:
 
     def frame(self):
         """Diagnostics of the current state (one saved row)."""
-        w = self.work
-        sa, shat, nhat, p, ps = w[3], w[4], w[5], w[18], w[19]
+        sa, shat, nhat, p, ps = self.acc_sa, self.acc_shat, self.acc_nhat, self.acc_p, self.acc_ps
         F, F0 = forces(ps, nhat, shat, sa, self.ops[5], self.q)
         zte = self.Z1[-1]
         return dict(t=self.t, x=self.Z1.real.copy(), y=self.Z1.imag.copy(), p=p.copy(),
@@ -295,23 +304,50 @@ class Membrane:
                     n_wake=self.nw)
 
 
-def run(sim, t_end, save_dt, progress=True, label="", every=5.0):
+def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None,
+        checkpoint_every=120.0, meta=None):
     """Step `sim` to t_end on the grid of sim.num.dt, saving every save_dt.
 
-    Returns (frames, status, reason). status is 'completed' or 'failed'.
+    With `checkpoint` (a path), the full state is written there every `checkpoint_every`
+    wall seconds; if the file exists and its `meta` matches, the run resumes from it
+    (bitwise identical to an uninterrupted run). Returns (frames, status, reason) with
+    status 'completed' or 'failed'.
     """
+    from . import checkpoint as ckpt
+
     dt = sim.num.dt
     nsave = int(round(save_dt / dt))
-    n_total = int(round((t_end - sim.t) / dt))
-    sim.set_grid(dt, n_total)
-    frames = []
-    wall0 = time.perf_counter()
-    f = sim.frame()
-    f["wall_time"] = 0.0
-    frames.append(f)
-    last_print = wall0
+    t_start = sim.t
+    n_total = int(round((t_end - t_start) / dt))
+    meta = dict(meta or {}, t_start=t_start, t_end=t_end, save_dt=save_dt, dt=dt)
+    meta = json.loads(json.dumps(meta))
+    sim.set_grid(t_start, dt, n_total)
+    n_start, wall_offset, frames = 1, 0.0, None
+    if checkpoint is not None and os.path.exists(checkpoint):
+        try:
+            cmeta, n_done, state, frames = ckpt.load(checkpoint)
+        except ValueError as exc:
+            print(f"{label} ignoring {exc}", file=sys.stderr, flush=True)
+            cmeta = None
+        if cmeta == meta:
+            ckpt.set_state(sim, state)
+            n_start = n_done + 1
+            wall_offset = frames[-1]["wall_time"]
+            print(f"{label} resuming from checkpoint {checkpoint} at t = {sim.t:g}",
+                  file=sys.stderr, flush=True)
+        else:
+            if cmeta is not None:
+                print(f"{label} checkpoint {checkpoint} is for other parameters; starting afresh",
+                      file=sys.stderr, flush=True)
+            frames = None
+    wall0 = time.perf_counter() - wall_offset
+    if frames is None:
+        f = sim.frame()
+        f["wall_time"] = 0.0
+        frames = [f]
+    last_print = last_ckpt = time.perf_counter()
     status, reason = "completed", ""
-    for n in range(1, n_total + 1):
+    for n in range(n_start, n_total + 1):
         try:
             sim.advance(dt)
         except PhysicsFailure as exc:
@@ -322,8 +358,11 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0):
             f = sim.frame()
             f["wall_time"] = now - wall0
             frames.append(f)
+        if checkpoint is not None and now - last_ckpt > checkpoint_every and n < n_total:
+            ckpt.save(checkpoint, sim, frames, n, meta)
+            last_ckpt = time.perf_counter()
         if progress and now - last_print > every:
-            rate = n / (now - wall0)
+            rate = (n - n_start + 1) / (now - wall0 - wall_offset)
             eta = (n_total - n) / rate
             print(f"{label} t = {sim.t:8.2f} / {t_end:g}  {rate:7.1f} steps/s  "
                   f"wake {sim.nw:5d}  ETA {eta:6.0f} s", file=sys.stderr, flush=True)

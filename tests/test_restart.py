@@ -1,0 +1,95 @@
+"""Kill-and-resume: a run killed by SIGKILL and started again ends bitwise identical."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+from solver import checkpoint as ckpt
+from solver.api import simulate_steady
+from solver.io import write_result
+from solver.kinematics import Tack
+from solver.stepper import Membrane, Numerics, run
+
+NUM = dict(m=13, dt=0.05, save_dt=0.1)
+
+
+@pytest.fixture(scope="module")
+def steady_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("restart") / "steady.h5"
+    r = simulate_steady(10.0, 1.0, 10.0, tf=8.0, numerics=Numerics(**NUM), progress=False)
+    write_result(path, r)
+    return path
+
+
+def tack_cmd(steady, out, tf, every):
+    return [sys.executable, "-m", "solver", "tack", "--initial", str(steady), "--R1", "1",
+            "--tack-time", "10", "--xi", "0.2", "--tf", str(tf), "--m", str(NUM["m"]),
+            "--dt", str(NUM["dt"]), "--save-dt", str(NUM["save_dt"]),
+            "--checkpoint-every", str(every), "-o", str(out)]
+
+
+def datasets(path):
+    with h5py.File(path, "r") as f:
+        return {k: f[k][()] for k in f if isinstance(f[k], h5py.Dataset) and k != "wall_time"}
+
+
+def test_state_round_trip_resumes(steady_file, tmp_path):
+    """In-process: checkpoint at t = 6, resume in a fresh object, compare at t = 12.
+
+    The resumed run() lays its trailing-edge grid from t = 6 instead of 0, so Theta is
+    evaluated at times differing in the last bit: agreement to the Newton tolerance, not bitwise (the CLI
+    path below keeps the original grid origin and is bitwise)."""
+    from solver.io import load
+    st = load(steady_file)
+    Z0 = st.series["x"][-1] + 1j * st.series["y"][-1]
+    num = Numerics(**NUM)
+
+    def fresh():
+        sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2), num, Z0)
+        sim.add_starting_vortex(1.0 + 1e4)
+        return sim
+
+    ref = fresh()
+    frames_ref, _, _ = run(ref, 12.0, 0.1, progress=False)
+    path = tmp_path / "c.npz"
+    a = fresh()
+    run(a, 6.0, 0.1, progress=False)
+    ckpt.save(path, a, [a.frame() | {"wall_time": 0.0}], 0, {})
+    b = fresh()
+    _, _, state, _ = ckpt.load(path)
+    ckpt.set_state(b, state)
+    frames_b, _, _ = run(b, 12.0, 0.1, progress=False)
+    # within the Newton tolerance (1e-10)
+    assert np.abs(frames_b[-1]["y"] - frames_ref[-1]["y"]).max() < 1e-9
+    assert abs(frames_b[-1]["lift"] - frames_ref[-1]["lift"]) < 1e-8
+
+
+def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path):
+    tf = 400.0
+    ref = tmp_path / "ref.h5"
+    subprocess.run(tack_cmd(steady_file, ref, tf, 1000) + ["--quiet"], check=True)
+    out = tmp_path / "killed.h5"
+    cp = tmp_path / "killed.h5.ckpt"
+    p = subprocess.Popen(tack_cmd(steady_file, out, tf, 0.2), stderr=subprocess.PIPE, text=True)
+    t0 = time.time()
+    while not cp.exists() and time.time() - t0 < 120:
+        time.sleep(0.05)
+    assert cp.exists(), "no checkpoint written"
+    time.sleep(0.3)
+    assert p.poll() is None, "run finished before it could be killed"
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait()
+    assert not out.exists()            # an interrupted run leaves only its checkpoint
+    done = subprocess.run(tack_cmd(steady_file, out, tf, 0.3), capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "resuming from checkpoint" in done.stderr
+    assert not cp.exists()
+    a, b = datasets(ref), datasets(out)
+    assert a.keys() == b.keys()
+    for k in a:
+        assert np.array_equal(a[k], b[k], equal_nan=True), k
