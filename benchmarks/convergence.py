@@ -18,8 +18,10 @@ from solver.api import simulate_steady, simulate_tack
 from solver.stepper import Numerics
 
 STEADY_CASES = [(10.0, 0.1, 5.0), (100.0, 1.0, 10.0), (10.0, 0.01, 20.0)]
-TACK = dict(R1=1.0, tack_time=10.0, xi=0.0)
-TACK_STEADY = (10.0, 1.0, 10.0)
+# (R1, tack_time, xi), (R3, T0, A): a marginal snap-through (flips at t ~ 35-45) and a
+# non-flipping case of group B
+TACKS = [(dict(R1=1.0, tack_time=10.0, xi=0.0), (10.0, 1.0, 10.0)),
+         (dict(R1=1.0, tack_time=10.0, xi=0.0), (10.0, 0.1, 5.0))]
 
 
 def steady_row(R3, T0, A, num):
@@ -40,7 +42,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|")
     for R3, T0, A in STEADY_CASES:
         ref = None
-        for m in (base.m, 2 * base.m - 1, 4 * base.m - 3):
+        for m in (base.m, 2 * base.m - 1):
             yd, L, L0, _ = steady_row(R3, T0, A, replace(base, m=m))
             if ref is None:
                 ref = (yd, L)
@@ -50,10 +52,15 @@ def main():
                 dl = f"{abs(L / ref[1] - 1):.1e}"
             print(f"| {R3:g} | {T0:g} | {A:g} | {m} | {yd:.6f} | {L:.6f} | {L0:.6f} | {dy} | {dl} |",
                   flush=True)
+    for TACK, TACK_STEADY in TACKS:
+        tack_table(base, TACK, TACK_STEADY, args.tf)
+
+
+def tack_table(base, TACK, TACK_STEADY, tf):
     print(f"\n## Short tack (R1 = {TACK['R1']:g}, (R3, T0, A) = {TACK_STEADY}, "
-          f"tack_time = {TACK['tack_time']:g}, xi = 0, t_f = {args.tf:g})\n")
+          f"tack_time = {TACK['tack_time']:g}, xi = 0, t_f = {tf:g})\n")
     variants = [("default", base), ("2m", replace(base, m=2 * base.m - 1)),
-                ("dt/2", replace(base, dt=base.dt / 2)),
+                ("dt/2 (delta0 = dt/2 halves too)", replace(base, dt=base.dt / 2)),
                 ("delta/2", replace(base, delta=base.delta / 2)),
                 ("wake_eps/2", replace(base, wake_eps=base.wake_eps / 2)),
                 ("dt*2", replace(base, dt=base.dt * 2))]
@@ -61,20 +68,22 @@ def main():
     for name, num in variants:
         st = simulate_steady(*TACK_STEADY, tf=40.0, numerics=num, progress=False)
         t0 = time.perf_counter()
-        r = simulate_tack(st, tf=args.tf, numerics=num, progress=False, **TACK)
+        r = simulate_tack(st, tf=tf, numerics=num, progress=False, **TACK)
         runs[name] = (r, time.perf_counter() - t0)
     r0 = runs["default"][0]
     t = r0.series["t"]
     ym0 = dg.y_mid(r0.series["y"])
     L0 = r0.series["lift"]
-    print("| variant | status | wall s | max abs diff y_mid / max abs y_mid | max abs diff lift / max abs lift | y_mid(t_f) |")
-    print("|---|---|---|---|---|---|")
+    print("| variant | status | wall s | max_t diff y_mid / max abs y_mid | max_t diff lift / max abs lift "
+          "| y_mid(t_f) | rel. diff y_mid(t_f) | lift(t_f) | rel. diff lift(t_f) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name, (r, wall) in runs.items():
         ym = np.interp(t, r.series["t"], dg.y_mid(r.series["y"]))
         L = np.interp(t, r.series["t"], r.series["lift"])
         dy = np.max(np.abs(ym - ym0)) / np.max(np.abs(ym0))
         dl = np.max(np.abs(L - L0)) / np.max(np.abs(L0))
-        print(f"| {name} | {r.attrs['status']} | {wall:.1f} | {dy:.2e} | {dl:.2e} | {ym[-1]:.6f} |",
+        print(f"| {name} | {r.attrs['status']} | {wall:.1f} | {dy:.2e} | {dl:.2e} | {ym[-1]:.6f} "
+              f"| {abs(ym[-1] / ym0[-1] - 1):.1e} | {L[-1]:.6f} | {abs(L[-1] / L0[-1] - 1):.1e} |",
               flush=True)
 
 

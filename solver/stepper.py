@@ -29,7 +29,7 @@ STARTING_VORTEX_DISTANCE = 1.0e4
 @dataclass
 class Numerics:
     """Resolution and solver settings (chosen by the convergence study, docs/convergence.md)."""
-    m: int = 33                 # Chebyshev-Lobatto nodes
+    m: int = 49                 # Chebyshev-Lobatto nodes
     dt: float = 0.01            # time step
     delta: float = 0.2          # blob radius of the free sheet (far from the TE)
     taper: float = 2.0          # blob radius tapers to delta0 within ~taper of the TE (0: none)
