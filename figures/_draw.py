@@ -131,7 +131,7 @@ def final_vs_mirror(ax, run, lw=1.0):
     """Shape at t_f (black) and the flipped target -y(alpha,t0) (red dashed) (figs. 8, 9)."""
     why = run_problem(run)
     if why:
-        style.placeholder(ax, why)
+        style.placeholder(ax, "–")
         return
     ax.plot(run.x[-1], run.y[-1], color=style.SHAPE_FINAL, lw=lw)
     ax.plot(run.x[0], -run.y[0], color=style.SHAPE_MIRROR, ls="--", lw=lw)
@@ -142,6 +142,9 @@ def final_vs_mirror(ax, run, lw=1.0):
 
 def time_series(ax, runs, values, colors, t_range=(None, None), zero=True, ylabel=None):
     """Curves such as y_1/4(t) or y_mid(t) of several runs in their colours."""
+    if not any(r is not None and r.ok for r in runs):
+        style.placeholder(ax, "no runs")
+        return
     for r, v, c in zip(runs, values, colors):
         if r is None or not r.ok or v is None or v.size == 0:
             continue

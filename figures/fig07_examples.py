@@ -26,7 +26,8 @@ def make(inputs, tables, output):
         _draw.snapshot_stack(ax, run, *T_RANGE, n=14)
         style.panel_label(ax, f"({key})", x=0.08, y=1.04)
         if run is not None and run.ok:
-            ax.set_title(run.label(("R1", "R3", "T0", "A", "xi")), fontsize=5.5, pad=12)
+            ax.set_title(run.label(("R1", "R3", "T0")) + "\n" + run.label(("A", "xi")),
+                         fontsize=6, pad=14)
         axm = fig.add_subplot(gs[1, j])
         q = _draw.ymap(axm, run, T_RANGE, vlim, ylabel=(j == 0))
         qm = qm or q

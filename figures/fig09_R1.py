@@ -17,7 +17,7 @@ def make(inputs, tables, output):
     runs = _common.load_panels(inputs)
     rows = [_common.panel_runs(runs, k, 3) for k in PANELS]
     fig = plt.figure(figsize=(11, 8.5))
-    gs = fig.add_gridspec(4, 6, right=0.9, width_ratios=[3, 0.9, 3, 0.9, 4.2, 0.9], hspace=0.55,
+    gs = fig.add_gridspec(4, 6, right=0.88, width_ratios=[3, 0.9, 3, 0.9, 4.2, 0.9], hspace=0.55,
                           wspace=0.25)
     vlim = _draw.y_window_limits([r for row in rows for r in row], (2.0, 250.0))
     qm, all_axes = None, []
@@ -29,6 +29,7 @@ def make(inputs, tables, output):
         for j, run in enumerate(row):
             axs = fig.add_subplot(gs[i, 2 * j + 1])
             _draw.final_vs_mirror(axs, run)
+            all_axes.append(axs)
             if i == 0:
                 axes[j].set_title(f"$R_1$ = {_common.fmt_num((1, 10, 100)[j])}", pad=14)
         first = next((r for r in row if r is not None and r.ok), None)
