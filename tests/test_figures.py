@@ -184,7 +184,10 @@ FIGURES = [f"fig{n:02d}" for n in range(1, 19)
 
 @pytest.mark.parametrize("name", FIGURES)
 def test_figure_renders(name, data, tmp_path):
+    """Every figure on synthetic runs; every other panel has only its first run (the quick
+    preset builds only that one), so both the full and the one-run layouts are drawn."""
     spec, inputs, tables = _inputs(name, data)
+    inputs = {k: (v if j % 2 == 0 else v[:1]) for j, (k, v) in enumerate(inputs.items())}
     mod = importlib.import_module(f"figures.{spec['module']}")
     out = tmp_path / f"{name}.png"
     mod.make(inputs, tables, str(out))
@@ -192,9 +195,9 @@ def test_figure_renders(name, data, tmp_path):
     assert out.with_suffix(".pdf").stat().st_size > 1000
 
 
-@pytest.mark.parametrize("name", [f for f in FIGURES if f not in ("fig01", "fig03", "fig17")])
-def test_figure_quick_preset(name, data, tmp_path, monkeypatch):
-    """Only the first run of each panel exists, tables are empty: the figure still renders.
+@pytest.mark.parametrize("name", [f for f in FIGURES if SPEC[f]["tables"]])
+def test_figure_empty_tables(name, data, tmp_path, monkeypatch):
+    """Empty tables and one run per panel (quick preset): the figure still renders.
 
     (PNG only here: the PDF path is covered by test_figure_renders.)"""
     import matplotlib.pyplot as plt
