@@ -24,7 +24,7 @@ steady:
 
 tack:
   t_i: 5
-  t_f: 90     # > t_i + 80: figure runs with tack_time 80 must finish their tack
+  t_f: 160    # > t_i + 80 (figure runs with tack_time 80) and >= 150 (runs usable for Table I, fig. 8)
 
 sweeps:
   - name: quick

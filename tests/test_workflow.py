@@ -278,8 +278,9 @@ def test_schema_rejects_bad_values_naming_the_key(path, value, name):
 def test_schema_rejects_any_bad_m(value):
     from snakemake.exceptions import WorkflowError
 
-    if isinstance(value, int) and not isinstance(value, bool) and value >= 5:
-        return
+    if (isinstance(value, (int, float)) and not isinstance(value, bool)
+            and value == value and value >= 5 and float(value).is_integer()):
+        return                                      # a valid m (JSON Schema: 33.0 is an integer)
     with pytest.raises(WorkflowError, match="m"):
         validate(_with(PAPER, ("numerics", "m"), value))
 

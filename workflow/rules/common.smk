@@ -211,7 +211,22 @@ def get_figure_tables(wildcards):
 
 def get_figure_input(wildcards):
     runs = sorted({p for paths in get_figure_panels(wildcards).values() for p in paths})
-    return {"runs": runs, "tables": list(get_figure_tables(wildcards).values())}
+    return {"runs": runs, "tables": list(get_figure_tables(wildcards).values()),
+            "source": get_figure_source(wildcards)}
+
+
+REFERENCE = REPO / "config" / "paper_reference.yaml"
+REFERENCE_INPUT = [str(REFERENCE)] if REFERENCE.exists() else []
+
+
+def figure_module_source(module):
+    """The figure module's source file, as an input: editing it rebuilds the figure."""
+    path = REPO / "figures" / f"{module}.py"
+    return [str(path)] if path.exists() else []
+
+
+def get_figure_source(wildcards):
+    return figure_module_source(FIG_SPEC[wildcards.fig]["module"])
 
 
 def get_movie_input(wildcards):
@@ -221,7 +236,7 @@ def get_movie_input(wildcards):
 def steady_args(wildcards):
     n = config["numerics"]
     args = [f"--R1 {wildcards.R1}", f"--R3 {wildcards.R3}", f"--T0 {wildcards.T0}",
-            f"--A {wildcards.A}", f"--m {n['m']}", f"--dt {rs.fmt(n['dt'])}",
+            f"--A {wildcards.A}", f"--m {int(n['m'])}", f"--dt {rs.fmt(n['dt'])}",
             f"--delta {rs.fmt(n['delta'])}", f"--save-dt {rs.fmt(n['save_dt'])}"]
     if config["steady"]["tf"] is not None:
         args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
@@ -236,7 +251,7 @@ def tack_args(wildcards):
         f"--R1 {wildcards.R1}", f"--tack-time {wildcards.tack_time}", f"--xi {wildcards.xi}",
         f"--sigma {wildcards.sigma}", f"--chord {wildcards.chord}",
         f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}",
-        f"--m {n['m']}", f"--dt {rs.fmt(n['dt'])}", f"--delta {rs.fmt(n['delta'])}",
+        f"--m {int(n['m'])}", f"--dt {rs.fmt(n['dt'])}", f"--delta {rs.fmt(n['delta'])}",
         f"--save-dt {rs.fmt(n['save_dt'])}"])
 
 

@@ -24,7 +24,8 @@ rule figure:
 
 rule movie:
     input:
-        get_movie_input,
+        run=get_movie_input,
+        source=figure_module_source("movies"),
     output:
         f"{RES}/movies/{{movie}}.mp4",
     log:
@@ -39,7 +40,9 @@ rule movie:
 
 rule paper_check:
     input:
-        TABLES.values(),
+        tables=TABLES.values(),
+        reference=REFERENCE_INPUT,
+        source=figure_module_source("paper_check"),
     output:
         report(PAPER_CHECK, category="Tables"),
     log:

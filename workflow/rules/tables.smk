@@ -34,6 +34,8 @@ rule steady_table:
 rule make_table1:
     input:
         runs=TABLES["runs"],
+        reference=REFERENCE_INPUT,
+        source=figure_module_source("table1"),
     output:
         csv=report(TABLES["table1"], category="Tables"),
         md=report(TABLE1_MD, category="Tables"),

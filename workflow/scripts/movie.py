@@ -8,4 +8,4 @@ from _log import logged  # noqa: E402
 with logged(snakemake.log[0]):
     from figures import movies
 
-    movies.make_movie(snakemake.input[0], snakemake.output[0])
+    movies.make_movie(snakemake.input.run, snakemake.output[0])
