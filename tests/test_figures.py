@@ -182,15 +182,31 @@ FIGURES = [f"fig{n:02d}" for n in range(1, 19)
            if (ROOT / "figures" / f"{SPEC[f'fig{n:02d}']['module']}.py").exists()]
 
 
+# Number of axes of each figure (panels, colour bar): exact, or a minimum ('>=').
+N_AXES = {"fig01": 2, "fig02": 1, "fig03": 4, "fig04": ">=2", "fig05": 12, "fig06": 4,
+          "fig07": 11, "fig08": 32, "fig09": 25, "fig10": 12, "fig11": 17, "fig12": 25,
+          "fig13": 31, "fig14": 23, "fig15": 13, "fig16": 17, "fig17": 4, "fig18": ">=8"}
+
+
 @pytest.mark.parametrize("name", FIGURES)
-def test_figure_renders(name, data, tmp_path):
+def test_figure_renders(name, data, tmp_path, monkeypatch):
     """Every figure on synthetic runs; every other panel has only its first run (the quick
     preset builds only that one), so both the full and the one-run layouts are drawn."""
+    from figures import style
     spec, inputs, tables = _inputs(name, data)
     inputs = {k: (v if j % 2 == 0 else v[:1]) for j, (k, v) in enumerate(inputs.items())}
     mod = importlib.import_module(f"figures.{spec['module']}")
+    seen = []
+    real_save = style.save
+    monkeypatch.setattr(style, "save", lambda fig, out: (seen.append(len(fig.axes)),
+                                                        real_save(fig, out))[1])
     out = tmp_path / f"{name}.png"
     mod.make(inputs, tables, str(out))
+    want = N_AXES[name]
+    if isinstance(want, str):
+        assert seen[0] >= int(want[2:])
+    else:
+        assert seen[0] == want
     assert out.stat().st_size > 2000
     assert out.with_suffix(".pdf").stat().st_size > 1000
 
