@@ -55,8 +55,8 @@ def make(inputs, tables, output):
                 ax.set_xlim(-1.05, 1.12)
             ax.axis("off")
             ax.set_title(f"$A$ = {A}°", fontsize=7, color=col)
-            for r in rs:
-                _draw.status_note(ax, r) if r.failed else None
+            if any(r.failed for r in rs):
+                _draw.status_note(ax, next(r for r in rs if r.failed))
         lab = "abcd"[b]
         fig.text(outer[b // 2, b % 2].get_position(fig).x0, outer[b // 2, b % 2].get_position(fig).y1 + 0.02,
                  f"({lab}) " + ("shapes" if what == "shape" else "[p]") + f", $R_3$ = {R3}",

@@ -50,13 +50,6 @@ def _rank_position(df_sorted, yd_sorted, run):
     return int(np.searchsorted(-yd_sorted, -v)) + 1, v
 
 
-def _hashes(ax, x, y, lo, hi):
-    trx = transforms.blended_transform_factory(ax.transData, ax.transAxes)
-    try_ = transforms.blended_transform_factory(ax.transAxes, ax.transData)
-    ax.plot([x, x], [0, 0.04], color="k", lw=1, transform=trx, clip_on=False)
-    ax.plot([0, 0.02], [y, y], color="k", lw=1, transform=try_, clip_on=False)
-
-
 def _ranking(ax, df, reps):
     use = _groups.usable_sweep(df)
     yd = _common.column(use, "y_dist")
