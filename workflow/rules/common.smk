@@ -42,17 +42,16 @@ def _config_error(key, message):
     raise ValueError(f"config key {key}: {message}")
 
 
-def _named_grids(section, expand):
-    """Expanded runs of a list of named grids; membership label '<section>:<name>' per run."""
-    names = [g["name"] for g in config[section]]
+def _named_grids(key, grids, label, expand):
+    """Expanded runs of a list of named grids, and run -> membership labels '<label>:<name>'."""
+    names = [g["name"] for g in grids]
     for n in names:
         if names.count(n) > 1:
-            _config_error(f"{section}", f"grid name {n!r} is used twice")
+            _config_error(key, f"grid name {n!r} is used twice")
     runs, labels = [], {}
-    for grid in config[section]:
+    for grid in grids:
         for spec in expand(grid):
-            key = tuple(sorted(spec.items()))
-            labels.setdefault(key, []).append(f"{section}:{grid['name']}")
+            labels.setdefault(tuple(sorted(spec.items())), []).append(f"{label}:{grid['name']}")
             runs.append(spec)
     return rs.unique(runs), labels
 
@@ -69,26 +68,13 @@ def _check_times():
 
 _check_times()
 R1_STEADY = config["steady"]["R1"]
-SWEEP_RUNS, _sweep_labels = _named_grids("sweeps", rs.tack_grid)
-OVERSHOOT_RUNS, _overshoot_labels = _named_grids("overshoot", rs.tack_grid)
-SLACK_RUNS, _slack_labels = _named_grids("slack", rs.tack_grid)
+SWEEP_RUNS, _sweep_labels = _named_grids("sweeps", config["sweeps"], "sweeps", rs.tack_grid)
+OVERSHOOT_RUNS, _overshoot_labels = _named_grids("overshoot", config["overshoot"], "overshoot",
+                                                 rs.tack_grid)
+SLACK_RUNS, _slack_labels = _named_grids("slack", config["slack"], "slack", rs.tack_grid)
 SET_RUNS = rs.unique(SWEEP_RUNS + OVERSHOOT_RUNS + SLACK_RUNS)
-
-
-def _steady_sets():
-    names = [g["name"] for g in config["steady"]["sets"]]
-    for n in names:
-        if names.count(n) > 1:
-            _config_error("steady.sets", f"set name {n!r} is used twice")
-    runs, labels = [], {}
-    for grid in config["steady"]["sets"]:
-        for spec in rs.steady_grid(grid, R1_STEADY):
-            labels.setdefault(tuple(sorted(spec.items())), []).append(f"steady:{grid['name']}")
-            runs.append(spec)
-    return runs, labels
-
-
-_steady_runs, _steady_labels = _steady_sets()
+_steady_runs, _steady_labels = _named_grids("steady.sets", config["steady"]["sets"], "steady",
+                                            lambda grid: rs.steady_grid(grid, R1_STEADY))
 INITIAL_RUNS = rs.unique([rs.initial_of(s, R1_STEADY) for s in SET_RUNS])
 for _s in INITIAL_RUNS:
     _steady_labels.setdefault(tuple(sorted(_s.items())), []).append("initial")
@@ -132,7 +118,7 @@ def _load_figure_spec():
     if not path.is_absolute():
         path = REPO / path
     if not path.exists():
-        logger.warning(f"figure spec {path} not found: no figure, movie or table1 targets")
+        logger.warning(f"figure spec {path} not found: no figure or movie targets")
         return {}
     with open(path) as f:
         spec = yaml.safe_load(f) or {}
