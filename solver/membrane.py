@@ -129,7 +129,8 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
     """Quasi-Newton solve: stored inverse Jacobian with Broyden ("good") rank-one updates,
     rebuilt by finite differences when none is stored or when the iteration stalls.
 
-    Iterates u <- u - Jinv F(u) until max|du| < tol * max(1, max|u|). The Jacobian is
+    Iterates u <- u - Jinv F(u); u is accepted when the next correction would be below
+    tol * max(1, max|u|) (so the work arrays hold the evaluation at the accepted u). The Jacobian is
     rebuilt at most once per call. Jinv is updated in place and carries over to the next
     step, so the Jacobian is reused across steps.
     Returns (status, iterations, n_jacobians, Gamma_new, z_new); status 0 = converged.
@@ -153,22 +154,24 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
             have_jac = True
         prev = np.inf
         scale = max(1.0, np.max(np.abs(u)))
-        evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
+        # (re-)evaluate at u: jacobian() leaves the work arrays at a perturbed point
+        gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
         for it in range(maxit):
             if not np.all(np.isfinite(F)):
                 break
             du = Jinv @ F
             step = np.max(np.abs(du))
+            if step < tol * scale:
+                # converged: accept u, whose evaluation (work arrays) is current
+                return 0, total, njac, gnew, znew
+            if it >= 3 and step > 0.5 * prev:
+                break
+            prev = step
             for k in range(n):
                 u[k] -= du[k]
             total += 1
             Fold[:] = F
             gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
-            if step < tol * scale:
-                return 0, total, njac, gnew, znew
-            if it >= 2 and step > 0.5 * prev:
-                break
-            prev = step
             # Broyden update of the inverse with s = -du, y = F - Fold
             y = F - Fold
             Jy = Jinv @ y

@@ -38,12 +38,8 @@ def datasets(path):
         return {k: f[k][()] for k in f if isinstance(f[k], h5py.Dataset) and k != "wall_time"}
 
 
-def test_state_round_trip_resumes(steady_file, tmp_path):
-    """In-process: checkpoint at t = 6, resume in a fresh object, compare at t = 12.
-
-    The resumed run() lays its trailing-edge grid from t = 6 instead of 0, so Theta is
-    evaluated at times differing in the last bit: agreement to the Newton tolerance, not bitwise (the CLI
-    path below keeps the original grid origin and is bitwise)."""
+def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
+    """In-process: state saved at t = 6 and loaded into a fresh object steps on bitwise."""
     from solver.io import load
     st = load(steady_file)
     Z0 = st.series["x"][-1] + 1j * st.series["y"][-1]
@@ -52,21 +48,24 @@ def test_state_round_trip_resumes(steady_file, tmp_path):
     def fresh():
         sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2), num, Z0)
         sim.add_starting_vortex(1.0 + 1e4)
+        sim.set_grid(0.0, num.dt, 400)
         return sim
 
-    ref = fresh()
-    frames_ref, _, _ = run(ref, 12.0, 0.1, progress=False)
-    path = tmp_path / "c.npz"
     a = fresh()
-    run(a, 6.0, 0.1, progress=False)
-    ckpt.save(path, a, [a.frame() | {"wall_time": 0.0}], 0, {})
+    for _ in range(120):
+        a.advance(num.dt)
+    path = tmp_path / "c.npz"
+    ckpt.save(path, a, [a.frame() | {"wall_time": 0.0}], 120, {"x": 1})
+    meta, n, state, frames = ckpt.load(path)
+    assert meta == {"x": 1} and n == 120 and len(frames) == 1
     b = fresh()
-    _, _, state, _ = ckpt.load(path)
     ckpt.set_state(b, state)
-    frames_b, _, _ = run(b, 12.0, 0.1, progress=False)
-    # within the Newton tolerance (1e-10)
-    assert np.abs(frames_b[-1]["y"] - frames_ref[-1]["y"]).max() < 1e-9
-    assert abs(frames_b[-1]["lift"] - frames_ref[-1]["lift"]) < 1e-8
+    for _ in range(80):
+        a.advance(num.dt)
+        b.advance(num.dt)
+    assert np.array_equal(a.Z1, b.Z1)
+    assert a.frame()["lift"] == b.frame()["lift"]
+    assert a.nw == b.nw and np.array_equal(a.gw[:a.nw], b.gw[:b.nw])
 
 
 def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path):

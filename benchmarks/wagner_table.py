@@ -1,0 +1,49 @@
+"""Wagner impulsive start: L(t)/(2 pi sin A) against the exact Phi(t) (DESIGN sec. 4),
+for several regularisations and time steps. Prints a markdown table (docs/validation.md).
+
+    python benchmarks/wagner_table.py
+"""
+from dataclasses import replace
+
+import numpy as np
+
+from solver import chebyshev as ch
+from solver.stepper import Membrane, Numerics, run, stack
+
+WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
+
+
+def phi(num, A_deg=2.0, t_end=20.0):
+    A = np.deg2rad(A_deg)
+    Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * A)
+    sim = Membrane(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
+    frames, _, _ = run(sim, t_end, num.save_dt, progress=False)
+    S = stack(frames)
+    return S["t"], S["lift"] / (2 * np.pi * np.sin(A))
+
+
+def main():
+    base = Numerics(save_dt=0.1)
+    cases = [
+        ("default", base),
+        ("no taper (uniform delta = 0.2)", replace(base, taper=0.0, delta0_ratio=0.0)),
+        ("delta0 = dt", replace(base, delta0_ratio=1.0)),
+        ("delta0 = dt/5", replace(base, delta0_ratio=0.2)),
+        ("dt = 0.02", replace(base, dt=0.02)),
+        ("dt = 0.005", replace(base, dt=0.005)),
+        ("delta = 0.1", replace(base, delta=0.1)),
+        ("m = 97", replace(base, m=97)),
+        ("m = 33", replace(base, m=33)),
+        ("wake_eps = 0.025", replace(base, wake_eps=0.025)),
+    ]
+    ts = list(WAGNER)
+    print("| case | " + " | ".join(f"err t={t:g}" for t in ts) + " |")
+    print("|---|" + "---|" * len(ts))
+    for name, num in cases:
+        t, p = phi(num)
+        errs = [np.interp(tt, t, p) / WAGNER[tt] - 1 for tt in ts]
+        print(f"| {name} | " + " | ".join(f"{100 * e:+.2f}%" for e in errs) + " |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
