@@ -89,8 +89,16 @@ def sheet_velocity_at(z, Zn, wcheb, q, d2, out):
     """Conjugate velocity of the bound sheet at points z off the membrane (blob-regularised
     quadrature of int g/(z - zeta) dalpha, squared radius d2[i] of the target element),
     used to advect the free sheet."""
+    c = 1.0 / (2.0 * np.pi)
     for i in range(z.size):
-        acc = 0j
+        xr = z[i].real
+        xi = z[i].imag
+        ar = 0.0
+        ai = 0.0
         for j in range(Zn.size):
-            acc += wcheb[j] * q[j] * blob(z[i] - Zn[j], d2[i])
-        out[i] = acc * INV_2PI_I
+            dx = xr - Zn[j].real
+            dy = xi - Zn[j].imag
+            s = wcheb[j] * q[j] * c / (dx * dx + dy * dy + d2[i])
+            ar -= dy * s
+            ai -= dx * s
+        out[i] = ar + 1j * ai
