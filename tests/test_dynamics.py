@@ -35,12 +35,14 @@ def test_wagner_impulsive_start_default_resolution():
     assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
 
 
-def test_wagner_within_tolerance_at_other_time_steps():
+def test_wagner_error_shrinks_with_time_step():
+    """With delta0 = dt/2 the early-time error is first order in dt (docs/validation.md)."""
     errs = []
-    for dt in (0.02, 0.01):
+    for dt in (0.02, 0.01, 0.005):
         t, phi, _ = wagner_lift(Numerics(dt=dt, save_dt=0.1), t_end=5.0)
         errs.append(abs(np.interp(5.0, t, phi) / WAGNER[5.0] - 1))
-    assert errs[1] < 0.01 and errs[0] < 0.01
+    assert errs[0] > errs[1] > errs[2]
+    assert errs[2] < 0.6 * errs[0] and errs[0] < 0.01
 
 
 @pytest.fixture(scope="module")
