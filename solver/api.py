@@ -82,7 +82,8 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=float(R3), T0=float(T0),
                  A=float(A), eta=5.0, t_f=float(tf), bump=float(bump),
                  steady_converged=int(converged), ramp_lift_end=float(lift_ramp),
-                 polish_shift=shift, n_steps=sim.n_steps, n_jacobians=sim.n_jac,
+                 polish_shift=shift, wake_dipole_lost=sim.dipole_lost,
+                 n_steps=sim.n_steps, n_jacobians=sim.n_jac,
                  n_newton=sim.n_iter)
     attrs.update(numerics_attrs(num))
     wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),
@@ -126,7 +127,8 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, 
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
                  tack_time=float(tack_time), xi=float(xi), sigma=float(sigma),
                  chord=float(chord), t_i=float(t_i), t_f=float(tf), initial=str(initial_path),
-                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, n_newton=sim.n_iter)
+                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, n_newton=sim.n_iter,
+                 wake_dipole_lost=sim.dipole_lost)
     attrs.update({k: v for k, v in kin.attrs().items() if k not in attrs})
     attrs.update(numerics_attrs(num))
     wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),

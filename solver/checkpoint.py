@@ -15,7 +15,8 @@ import numpy as np
 
 STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
                 "d2w", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
-STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps")
+STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps",
+                 "dipole_lost")
 
 
 def get_state(sim):

@@ -124,6 +124,7 @@ class Membrane:
         self.n_jac = 0
         self.n_iter = 0
         self.n_steps = 0
+        self.dipole_lost = 0.0      # first moment changed by opposite-sign merges (wake.coarsen)
         # bound-sheet state of the initial shape (steady flow solve: membrane at rest)
         u = self._unknowns(self.Z1)
         F = np.empty(u.size)
@@ -279,8 +280,9 @@ class Membrane:
         self.t = t1
         self.h_prev = h
         self.n_steps += 1
-        self.nw, _, _ = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.nw,
-                                zte, self.num.wake_dmin, self.num.wake_eps)
+        self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.nw,
+                                   zte, self.num.wake_dmin, self.num.wake_eps)
+        self.dipole_lost += lost
 
     def advance(self, H, depth=0):
         """Advance by H, splitting into halves on failure (at most max_halvings deep)."""

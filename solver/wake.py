@@ -77,19 +77,23 @@ def wake_self_velocity(zw, gw, nw, d2, out):
 
 @jit
 def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
-    """Merge adjacent same-sign elements far from the trailing edge.
+    """Merge adjacent elements far from the trailing edge.
 
-    Elements k, k+1 (adjacent in shedding order) merge when both lie farther than `dmin`
-    from the trailing edge, their circulations have the same sign, and their distance
-    is below eps * (distance of k from the trailing edge). The merged element sits at
-    the circulation-weighted centroid, so total circulation and its first moment
-    sum(Gamma z) are conserved exactly; its velocities are weighted the same way.
-    Returns (new nw, number of merges, circulation carried by merged elements).
+    Elements k, k+1 (adjacent in shedding order, the newest never) merge when both lie
+    farther than `dmin` from the trailing edge and their distance is below
+    eps * (distance of k from the trailing edge). Total circulation is conserved exactly
+    (so Kelvin is unaffected). Same-sign pairs go to the circulation-weighted centroid,
+    which also conserves the first moment sum(Gamma z) exactly. Opposite-sign pairs
+    (the tiny, sign-alternating elements shed in near-steady flow) go to the
+    |Gamma|-weighted centroid; the first moment then changes by 2ab(z_1 - z_2)/(a + b)
+    (a, b the two |Gamma|), whose modulus is returned summed as `dipole_lost`.
+    Velocities are averaged with the same weights.
+    Returns (new nw, number of merges, dipole_lost).
     """
     if nw < 3:
         return nw, 0, 0.0
     nmerge = 0
-    merged_circ = 0.0
+    dipole_lost = 0.0
     out = 0
     k = 0
     while k < nw:
@@ -100,14 +104,19 @@ def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
             db = abs(b - z_te)
             ga = gw[k]
             gb = gw[k + 1]
-            if (da > dmin and db > dmin and ga * gb > 0.0
-                    and abs(a - b) < eps * da):
-                g = ga + gb
-                zw[out] = (ga * a + gb * b) / g
-                uw[out] = (ga * uw[k] + gb * uw[k + 1]) / g
-                uw_prev[out] = (ga * uw_prev[k] + gb * uw_prev[k + 1]) / g
-                gw[out] = g
-                merged_circ += abs(g)
+            if da > dmin and db > dmin and abs(a - b) < eps * da:
+                if ga * gb > 0.0:
+                    wa = ga / (ga + gb)
+                else:
+                    s = abs(ga) + abs(gb)
+                    wa = abs(ga) / s if s > 0.0 else 0.5
+                    if s > 0.0:
+                        dipole_lost += 2.0 * abs(ga) * abs(gb) * abs(a - b) / s
+                wb = 1.0 - wa
+                zw[out] = wa * a + wb * b
+                uw[out] = wa * uw[k] + wb * uw[k + 1]
+                uw_prev[out] = wa * uw_prev[k] + wb * uw_prev[k + 1]
+                gw[out] = ga + gb
                 nmerge += 1
                 out += 1
                 k += 2
@@ -118,4 +127,4 @@ def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
         uw_prev[out] = uw_prev[k]
         out += 1
         k += 1
-    return out, nmerge, merged_circ
+    return out, nmerge, dipole_lost

@@ -71,6 +71,18 @@ def test_sheet_velocity_quadrature_matches_numpy(rng):
     assert np.allclose(out, ref, rtol=1e-13)
 
 
+def test_coarsening_same_sign_conserves_first_moment_exactly(rng):
+    n = 100
+    zw = (np.linspace(3.0, 1.5, n) + 0.01j * rng.normal(size=n)).astype(complex)
+    gw = rng.uniform(0.1, 1.0, size=n)
+    uw = rng.normal(size=n) + 1j * rng.normal(size=n)
+    G0, M0 = gw.sum(), (gw * zw).sum()
+    nw, nmerge, lost = coarsen(zw, gw, uw, uw.copy(), n, 1.0 + 0j, 0.5, 0.05)
+    assert nmerge > 0 and lost == 0.0
+    assert abs(gw[:nw].sum() - G0) < 1e-12
+    assert abs((gw[:nw] * zw[:nw]).sum() - M0) < 1e-11
+
+
 def test_coarsening_conserves_circulation_and_first_moment(rng):
     n = 200
     zw = np.cumsum(np.full(n, 0.01)) + 1.0 + 0.01j * rng.normal(size=n)
@@ -80,9 +92,11 @@ def test_coarsening_conserves_circulation_and_first_moment(rng):
     up = uw.copy()
     G0, M0 = gw.sum(), (gw * zw).sum()
     z_newest, g_newest = zw[-1], gw[-1]
-    nw, nmerge, _ = coarsen(zw, gw, uw, up, n, 1.0 + 0j, 0.5, 0.05)
+    nw, nmerge, lost = coarsen(zw, gw, uw, up, n, 1.0 + 0j, 0.5, 0.05)
     assert nmerge > 0 and nw == n - nmerge
     assert abs(gw[:nw].sum() - G0) < 1e-12
-    assert abs((gw[:nw] * zw[:nw]).sum() - M0) < 1e-11
+    # the first moment changes only through opposite-sign merges, by at most `lost`
+    assert abs((gw[:nw] * zw[:nw]).sum() - M0) <= lost + 1e-11
+    assert lost > 0          # the sign changes at every 25 elements give some
     # the newest element (at the trailing edge) is never merged
     assert zw[nw - 1] == z_newest and gw[nw - 1] == g_newest
