@@ -32,18 +32,22 @@ def make(inputs, tables, output):
     ax.plot([x[0], x[-1]], [y[0], y[-1]], color="0.3", ls=":", lw=1)
     ax.plot([x[0], x[0] + 2.4], [y[0], y[0]], color="0.6", lw=0.6)
     th = np.degrees(np.arctan2(y[-1] - y[0], x[-1] - x[0]))
-    ax.add_patch(Arc((x[0], y[0]), 1.6, 1.6, theta1=min(0, th), theta2=max(0, th), color="k",
-                     lw=0.8))
-    ax.text(x[0] + 0.9, y[0] + 0.35 * np.sign(th) * 0.4 - 0.02, r"$\Theta(t)$", fontsize=9)
+    ax.add_patch(Arc((x[0], y[0]), 2.0, 2.0, theta1=min(0, th), theta2=max(0, th), color="k",
+                     lw=0.9))
+    mid = np.radians(0.5 * th)
+    ax.text(x[0] + 1.12 * np.cos(mid), y[0] + 1.12 * np.sin(mid), r"$\Theta(t)$", fontsize=9,
+            va="center")
     if wake is not None and len(wake["x"]) > 1:
         wx, wy = np.asarray(wake["x"]), np.asarray(wake["y"])
         keep = wx < x[-1] + 4.0
-        ax.plot(np.r_[x[-1], wx[keep][np.argsort(wx[keep])]],
-                np.r_[y[-1], wy[keep][np.argsort(wx[keep])]], "k--", lw=0.9)
+        order = np.argsort(wx[keep])
+        wx, wy = np.r_[x[-1], wx[keep][order]], np.r_[y[-1], wy[keep][order]]
     else:
         s = np.linspace(0, 3.5, 50)
-        ax.plot(x[-1] + s, y[-1] + 0.12 * np.sin(2.2 * s) * s / 3.5, "k--", lw=0.9)
-    ax.text(x[-1] + 2.0, y[-1] + 0.25, "free vortex sheet", fontsize=7)
+        wx, wy = x[-1] + s, y[-1] + 0.12 * np.sin(2.2 * s) * s / 3.5
+    ax.plot(wx, wy, "k--", lw=0.9)
+    j = int(np.argmin(np.abs(wx - 0.5 * (wx.min() + wx.max()))))
+    ax.text(wx[j], wy[j] + 0.2, "free vortex sheet", fontsize=7, ha="center")
     k = len(x) * 2 // 3
     ax.plot(x[k], y[k], "ko", ms=3)
     ax.annotate(r"$(x(\alpha,t),\,y(\alpha,t))$", (x[k], y[k]), (x[k] - 0.2, y[k] + 0.45),
@@ -54,7 +58,7 @@ def make(inputs, tables, output):
     mx, my = 0.5 * (x[0] + x[-1]), 0.5 * (y[0] + y[-1])
     ax.text(mx, my - 0.3, "$2L$", fontsize=9, ha="center")
     ax.text(x[0] - 0.05, y[0] + 0.1, "LE", fontsize=7, ha="right")
-    ax.text(x[-1] + 0.05, y[-1] - 0.15, "TE", fontsize=7)
+    ax.text(x[-1] + 0.05, y[-1] + 0.08, "TE", fontsize=7)
     ax.set_aspect("equal")
     ax.set_xlim(-2.6, 4.8)
     ax.axis("off")

@@ -14,6 +14,7 @@ from . import _common, _draw, style
 
 AS = (5, 10, 20)
 P_HASH = -5.4
+N_T0 = 7  # T0 = 10^-2 ... 10^1: the [p] panels keep room for all of them
 P_CLIP = -6.5  # [p] ~ (1+alpha)^(-1/2) at the LE: drawn clipped so the stacked curves do not overlap
 
 
@@ -25,7 +26,7 @@ def _sorted(runs):
 def make(inputs, tables, output):
     runs = _common.load_panels(inputs)
     fig = plt.figure(figsize=(11, 9))
-    outer = fig.add_gridspec(2, 2, hspace=0.12, wspace=0.12, top=0.95, bottom=0.03,
+    outer = fig.add_gridspec(2, 2, hspace=0.16, wspace=0.12, top=0.93, bottom=0.03,
                              left=0.04, right=0.98)
     for b, (R3, what) in enumerate([(10, "shape"), (100, "shape"), (10, "p"), (100, "p")]):
         cell = outer[b // 2, b % 2].subgridspec(1, 3, wspace=0.05)
@@ -53,12 +54,13 @@ def make(inputs, tables, output):
                         ax.plot([1.02, 1.1], [v + off, v + off], color=c, lw=1.5,
                                 clip_on=False)
                 ax.set_xlim(-1.05, 1.12)
+                ax.set_ylim(-(N_T0 - 1) * step + P_CLIP - 0.5, 1.0)
             ax.axis("off")
             ax.set_title(f"$A$ = {A}°", fontsize=7, color=col)
             if any(r.failed for r in rs):
                 _draw.status_note(ax, next(r for r in rs if r.failed))
         lab = "abcd"[b]
-        fig.text(outer[b // 2, b % 2].get_position(fig).x0, outer[b // 2, b % 2].get_position(fig).y1 + 0.02,
+        fig.text(outer[b // 2, b % 2].get_position(fig).x0, outer[b // 2, b % 2].get_position(fig).y1 + 0.03,
                  f"({lab}) " + ("shapes" if what == "shape" else "[p]") + f", $R_3$ = {R3}",
                  fontweight="bold", fontsize=9)
     return style.save(fig, output)

@@ -61,6 +61,7 @@ def make(inputs, tables, output):
                 ax.plot(_common.column(dA, "T0"), _common.column(dA, "lift_noLES"), "s",
                         mfc="none", mec=DNF_GRAY[A], ms=4)
         ax.set_xscale("log")
+        ax.set_xlim(0.007, 14)
         ax.set_xlabel("$T_0$")
         ax.set_ylabel("lift")
         ax.set_title(f"$R_3$ = {R3}")

@@ -71,17 +71,19 @@ def _ranking(ax, df, reps):
     if not len(yd):
         ax.text(0.5, 0.5, "runs.csv has no usable sweep runs", transform=ax.transAxes,
                 ha="center", fontsize=7, color="0.4")
+    xmax = len(yd)
     for L, run in reps.items():
         pos = _rank_position(use, yd, run)
         if pos is None:
             continue
         x, y = pos
-        ax.plot([x, x], [y, ax.get_ylim()[0]], color="0.3", lw=0.5, ls="-")
-        ax.plot([0, x], [y, y], color="0.3", lw=0.5, ls="-")
+        ax.plot([x, x], [y, ax.get_ylim()[0]], color="0.3", lw=0.5, ls=":")
+        ax.plot([0, x], [y, y], color="0.3", lw=0.5, ls=":")
+        xmax = max(xmax, x)
         ax.text(x, y, f" {L}", fontsize=8, fontweight="bold", color=GROUP_COLORS[L],
                 va="bottom")
+    ax.set_xlim(0, xmax + 1)
     if len(yd):
-        ax.set_xlim(0, len(yd) + 1)
         ax.legend(fontsize=5.5, ncol=5, loc="lower left", markerscale=2)
 
 

@@ -50,6 +50,7 @@ def make(inputs, tables, output):
                         ax.plot(T, la, "o", mfc="none", mec=style.RED, ms=10)
                         shapes.setdefault(T, r)
         ax.set_xscale("log")
+        ax.set_xlim(0.007, 14)
         ax.set_xlabel("$T_0$")
         ax.set_ylabel("lift")
         ax.set_title(f"$R_3$ = {R3}")
