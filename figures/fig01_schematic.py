@@ -45,7 +45,7 @@ def make(inputs, tables, output):
     ax.plot(pts[:, 0], pts[:, 1], color="0.4", lw=1, ls="-")
     ax.plot(*pts[0], "o", color=style.ORANGE, ms=10)
     ax.plot(*pts[-1], "*", color=style.RED, ms=16)
-    for k in range(3):
+    for k in range(len(pts) - 1):
         mid = 0.5 * (pts[k] + pts[k + 1])
         d = pts[k + 1] - pts[k]
         _boat(ax, mid, np.arctan2(d[1], d[0]), np.radians(25) * (1 if k % 2 else -1))
@@ -65,21 +65,22 @@ def make(inputs, tables, output):
     heading = np.radians(50)
     V = 1.4 * np.array([np.cos(heading), np.sin(heading)])
     Aw = np.array([-0.6, -1.4])
-    Lw = 1.8 * np.array([-Aw[1], Aw[0]]) / np.linalg.norm(Aw)
+    Lw = 1.8 * np.array([-Aw[1], Aw[0]]) / np.linalg.norm(Aw)  # lift: normal to the apparent wind
     Dw = 0.4 * Aw / np.linalg.norm(Aw)
     Fw = Lw + Dw
     Fwat = -Fw
-    Dwat = 0.5 * (-V / np.linalg.norm(V))
+    Vhat = V / np.linalg.norm(V)
+    Dwat = (Fwat @ Vhat) * Vhat  # water drag: the part of F_water opposite to V
     Lwat = Fwat - Dwat
     _boat(axf, o, heading, np.radians(-20), scale=0.9)
     for vec, col, lab, off in ((V, "k", "$V$", (0.05, 0.05)),
                                (Aw, "0.5", "apparent wind", (0.05, -0.1)),
                                (Lw, style.BLUE, "lift (wind)", (0.05, 0.05)),
-                               (Dw, style.BLUE_LIGHT, "drag (wind)", (0.05, -0.15)),
+                               (Dw, style.BLUE_LIGHT, "drag (wind)", (0.1, -0.05)),
                                (Fw, style.BLUE_DARK, r"$\mathrm{F}_{\mathrm{wind}}$", (0.05, 0.05)),
                                (Fwat, style.GREEN, r"$\mathrm{F}_{\mathrm{water}}$", (0.05, -0.1)),
                                (Lwat, style.GREEN_LIGHT, "lift (water)", (0.05, -0.1)),
-                               (Dwat, "#74c476", "drag (water)", (-0.5, -0.15))):
+                               (Dwat, "#74c476", "drag (water)", (-0.75, -0.2))):
         _arrow(axf, o, o + vec, color=col)
         axf.text(*(o + vec + np.array(off)), lab, fontsize=7, color=col)
     axf.plot([Lw[0], Fw[0]], [Lw[1], Fw[1]], color="0.6", ls=":", lw=0.6)

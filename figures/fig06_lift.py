@@ -65,7 +65,7 @@ def make(inputs, tables, output):
         ax.set_xlabel("$T_0$")
         ax.set_ylabel("lift")
         ax.set_title(f"$R_3$ = {R3}")
-        ax.legend(fontsize=5.5, ncol=2)
+        ax.legend(fontsize=5.5, ncol=2, loc="best")
         axk.set_xlabel(r"$\bar\kappa$")
         axk.set_ylabel("lift")
         axk.set_xlim(0, 1.02)

@@ -54,7 +54,7 @@ def make(inputs, tables, output):
         ax.set_xlabel("$T_0$")
         ax.set_ylabel("lift")
         ax.set_title(f"$R_3$ = {R3}")
-        ax.legend(fontsize=6, ncol=2)
+        ax.legend(fontsize=6, ncol=2, loc="best")
         style.panel_label(ax, f"({'ab'[col]})")
         cell = outer[1, col].subgridspec(1, 4 if col == 0 else 3, wspace=0.05)
         for j, T in enumerate(SHOW_T0):
