@@ -7,7 +7,10 @@ status 'failed'), 2 for bad input (one line naming the parameter; nothing is wri
 import argparse
 import json
 import math
+import os
+import re
 import sys
+import tempfile
 from pathlib import Path
 
 from .stepper import Numerics
@@ -19,9 +22,65 @@ class InputError(Exception):
     """Bad user input: reported as one line, exit status 2."""
 
 
+#: Most time steps a run may ask for (--tf / --dt): far above the paper's 5e4, far below
+#: what would exhaust memory in the precomputed trailing-edge grid.
+MAX_STEPS = 10 ** 7
+
+
 class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (InputError), no abbreviated flags, no repeated flags."""
+
+    #: values like -1e-3, -.5, -inf are numbers, not flags (argparse only knows -1 and -0.5)
+    _NEGATIVE = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = self._NEGATIVE
+
     def error(self, message):
-        raise InputError(message)
+        # "argument --R1: --R1 must be > 0" -> "--R1 must be > 0"
+        m = re.match(r"argument (\S+): (\S+)(.*)$", message, re.S)
+        if m and m.group(2) in m.group(1).split("/"):
+            message = m.group(2) + m.group(3)
+        raise InputError(" ".join(message.split()))
+
+    def parse_known_args(self, args=None, namespace=None):
+        seen = {}
+        for tok in (sys.argv[1:] if args is None else list(args)):
+            if tok == "--":
+                break
+            if tok in self._subparser_names():
+                break           # the rest belongs to a subcommand's parser
+            action = self._option_string_actions.get(tok.split("=", 1)[0])
+            if action is None or action.dest in ("help", "version"):
+                continue
+            if action.dest in seen:
+                self.error(f"{tok.split('=', 1)[0]} given more than once")
+            seen[action.dest] = tok
+        return super().parse_known_args(args, namespace)
+
+    def _subparser_names(self):
+        names = set()
+        for a in self._actions:
+            if isinstance(a, argparse._SubParsersAction):
+                names.update(a.choices)
+        return names
+
+
+class _Version(argparse.Action):
+    """--version: package version and git commit (looked up only when asked)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS,
+                 help="print the solver version and git commit, then exit"):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from . import __version__
+        from .io import git_commit
+
+        print(f"solver {__version__} (git {git_commit()})")
+        parser.exit(0)
 
 
 def _finite(name, lo=None, hi=None, lo_open=False, hi_open=False):
@@ -77,6 +136,7 @@ def build_parser():
     p = _Parser(prog="python -m solver",
                 description="Membrane / vortex-sheet solver for 'Sail dynamics during tacking "
                             "maneuvers'. Lengths in half-chords, time in L/U, A in degrees.")
+    p.add_argument("--version", action=_Version)
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser("steady", help="steady shape: ramp of eq. (10) from the flat state, then a direct steady solve",
@@ -126,14 +186,86 @@ def _numerics(args):
     try:
         return Numerics(m=args.m, dt=args.dt, delta=args.delta, save_dt=args.save_dt).validate()
     except ValueError as exc:
-        raise InputError(f"--{str(exc).replace('_', '-')}") from None
+        msg = str(exc).replace("_", "-").replace(" dt (", " --dt (")
+        raise InputError(f"--{msg}") from None
 
 
-def _check_output(path):
+def _check_output(path, flag="-o"):
+    """The output path can be written: checked before the run, so that bad input costs
+    nothing and leaves nothing behind (folders are only created when the result is)."""
+    if not str(path).strip():
+        raise InputError(f"{flag}: empty path")
     out = Path(path)
-    if out.exists() and out.is_dir():
-        raise InputError(f"-o: {path} is a directory")
+    if out.is_dir():
+        raise InputError(f"{flag}: {path} is a directory")
+    if out.exists() and not os.access(out, os.W_OK):
+        raise InputError(f"{flag}: {path} is not writable")
+    parent = out.parent
+    while not parent.exists():
+        if parent == parent.parent:
+            break
+        parent = parent.parent
+    if not parent.is_dir():
+        raise InputError(f"{flag}: {path} cannot be created ({parent} is not a folder)")
+    try:   # a real probe: os.access says yes to root, and to read-only mounts
+        with tempfile.TemporaryFile(dir=parent):
+            pass
+    except OSError as exc:
+        raise InputError(f"{flag}: cannot write in {parent} ({exc.strerror})") from None
     return out
+
+
+def _check_steps(tf, dt, t0=0.0):
+    n = (tf - t0) / dt
+    if n < 1 - 1e-9:
+        raise InputError(f"--tf ({tf:g}) must be at least one time step --dt ({dt:g}) after t = {t0:g}")
+    if n > MAX_STEPS:
+        raise InputError(f"--tf / --dt = {n:.3g} time steps, more than the limit {MAX_STEPS:.0e}")
+
+
+def _check_initial(path):
+    """The --initial file: a readable, completed steady result with a usable last shape."""
+    import numpy as np
+
+    from . import io
+
+    try:
+        steady = io.load(path)
+    except io.ResultFileError as exc:
+        raise InputError(f"--initial: {exc}") from None
+    a = steady.attrs
+    if a.get("kind") != "steady":
+        raise InputError(f"--initial: {path} is not a steady result (kind = {a.get('kind')!r})")
+    if a.get("status") != "completed":
+        raise InputError(f"--initial: {path} is a steady run that did not complete "
+                         f"(status {a.get('status')!r}: {a.get('status_reason', '')})")
+    for name, ok in (("R3", lambda v: v >= 0), ("T0", lambda v: v >= 0),
+                     ("A", lambda v: abs(v) < 90)):
+        v = a.get(name)
+        try:
+            good = v is not None and math.isfinite(float(v)) and ok(float(v))
+        except (TypeError, ValueError):
+            good = False
+        if not good:
+            raise InputError(f"--initial: {path} has an invalid attribute {name} = {v!r}")
+    for name in ("x", "y"):
+        arr = steady.series.get(name)
+        if arr is None or np.ndim(arr) != 2 or np.shape(arr)[0] < 1:
+            raise InputError(f"--initial: {path} has no steady shape (dataset {name})")
+        if not np.all(np.isfinite(arr[-1])):
+            raise InputError(f"--initial: {path} has a non-finite steady shape (dataset {name})")
+    return steady
+
+
+def _json_safe(v):
+    """NaN/inf -> null, so that summary prints strict JSON."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, dict):
+        return {k: _json_safe(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_json_safe(x) for x in v]
+    return v
 
 
 def main(argv=None):
@@ -155,12 +287,24 @@ def _dispatch(args):
             res = io.load(args.file)
         except io.ResultFileError as exc:
             raise InputError(str(exc)) from None
-        print(json.dumps(summarize(res), allow_nan=True))
+        print(json.dumps(_json_safe(summarize(res)), allow_nan=False))
         return 0
 
     num = _numerics(args)
     out = _check_output(args.output)
+    if args.command == "steady":
+        _check_steps(args.tf, num.dt)
     ckpt = None if args.no_checkpoint else (args.checkpoint or f"{out}.ckpt")
+    if ckpt is not None:
+        _check_output(ckpt, "--checkpoint")
+        others = [out] + ([Path(args.initial)] if args.command == "tack" else [])
+        if any(Path(ckpt).resolve() == Path(o).resolve() for o in others):
+            raise InputError(f"--checkpoint: {ckpt} is also the output or --initial file")
+        if Path(ckpt).is_file():   # resumed from, then deleted: it must be a checkpoint
+            with open(ckpt, "rb") as fh:
+                if fh.read(4) != b"PK\x03\x04":
+                    raise InputError(f"--checkpoint: {ckpt} exists and is not a checkpoint "
+                                     "file (refusing to overwrite it)")
     restart = dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every)
     if args.command == "steady":
         from .api import simulate_steady
@@ -168,12 +312,7 @@ def _dispatch(args):
                               bump=args.bump, progress=not args.quiet, **restart)
     else:
         from .api import simulate_tack
-        try:
-            steady = io.load(args.initial)
-        except io.ResultFileError as exc:
-            raise InputError(f"--initial: {exc}") from None
-        if steady.attrs.get("kind") != "steady":
-            raise InputError(f"--initial: {args.initial} is not a steady result (kind = {steady.attrs.get('kind')!r})")
+        steady = _check_initial(args.initial)
         try:
             from .kinematics import Tack
             Tack(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
@@ -182,6 +321,7 @@ def _dispatch(args):
             raise InputError(str(exc)) from None
         if args.tf <= args.ti:
             raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
+        _check_steps(args.tf, num.dt)
         res = simulate_tack(steady, args.R1, args.tack_time, xi=args.xi, sigma=args.sigma,
                             chord=args.chord, t_i=args.ti, tf=args.tf, numerics=num,
                             progress=not args.quiet, initial_path=args.initial, **restart)

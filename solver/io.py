@@ -1,7 +1,15 @@
-"""HDF5 input/output: one file per run, written atomically. Schema: docs/hdf5.md."""
+"""HDF5 input/output: one file per run, written atomically. Schema: docs/hdf5.md.
+
+Guarantees (docs/reliability.md): a result file appears at its final path only complete
+(temporary file in the same folder, fsync, then `os.replace`); every dataset carries a
+Fletcher-32 checksum and the HDF5 metadata its own checksums, so a truncated or corrupt
+file is reported by `load` / `read_attrs` as one `ResultFileError` line, never a crash.
+"""
 import json
 import os
+import platform
 import subprocess
+import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,17 +31,43 @@ class ResultFileError(Exception):
     """A result file that is missing, truncated, corrupt or not of the expected kind."""
 
 
-def git_commit():
-    """Commit of the source tree the package runs from ('unknown' outside git)."""
+def _git(*args):
     here = Path(__file__).resolve().parent
     try:
-        out = subprocess.run(["git", "-C", str(here), "rev-parse", "HEAD"],
-                             capture_output=True, text=True, timeout=5)
+        out = subprocess.run(["git", "--no-optional-locks", "-C", str(here), *args],
+                             capture_output=True, text=True, timeout=10)
         if out.returncode == 0:
-            return out.stdout.strip()
+            return out.stdout
     except (OSError, subprocess.SubprocessError):
         pass
-    return "unknown"
+    return None
+
+
+def git_commit():
+    """Commit of the source tree the package runs from ('unknown' outside git)."""
+    out = _git("rev-parse", "HEAD")
+    return out.strip() if out else "unknown"
+
+
+def git_dirty():
+    """1 when the solver package differs from the recorded commit, 0 when not, -1 unknown."""
+    here = Path(__file__).resolve().parent
+    out = _git("status", "--porcelain", "--untracked-files=no", "--", str(here))
+    if out is None:
+        return -1
+    return int(bool(out.strip()))
+
+
+def provenance():
+    """Versions of everything that can change the numbers (the file's /provenance group)."""
+    import numba
+    import scipy
+
+    return dict(package=__version__, git_commit=git_commit(), git_dirty=git_dirty(),
+                python=platform.python_version(), numpy=np.__version__,
+                scipy=scipy.__version__, numba=numba.__version__, h5py=h5py.version.version,
+                hdf5=h5py.version.hdf5_version, platform=platform.platform(),
+                machine=platform.machine(), argv=json.dumps(sys.argv))
 
 
 @dataclass
@@ -52,36 +86,85 @@ class Result:
         raise AttributeError(name)
 
 
+#: Dataset creation options: checksummed (Fletcher-32), chunked; series compressed.
+_CHECK = dict(fletcher32=True)
+_PACK = dict(fletcher32=True, compression="gzip", compression_opts=4, shuffle=True)
+
+
+def _dataset(group, name, arr, opts):
+    arr = np.asarray(arr)
+    if arr.ndim == 0:                # scalars cannot be chunked, hence not checksummed
+        group.create_dataset(name, data=arr)
+    else:
+        group.create_dataset(name, data=arr, **opts)
+
+
 def write_result(path, result):
-    """Write `result` to `path` atomically: a temporary file in the same folder, then rename."""
+    """Write `result` to `path` atomically: a temporary file in the same folder, then rename.
+
+    The temporary file is fsync'ed before the rename and the folder after it; readers see
+    either the previous file or the complete new one. Nothing is left behind on an error.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:
-        with h5py.File(tmp, "w", track_order=True) as f:
+        with h5py.File(tmp, "w", track_order=True, libver=("v110", "latest")) as f:
             attrs = dict(result.attrs)
             attrs.setdefault("schema_version", SCHEMA_VERSION)
             attrs.setdefault("version", __version__)
             attrs.setdefault("git_commit", git_commit())
             for k, v in attrs.items():
                 f.attrs[k] = _attr_value(v)
-            f.create_dataset("alpha", data=np.asarray(result.alpha, dtype=float))
+            _dataset(f, "alpha", np.asarray(result.alpha, dtype=float), _CHECK)
             for name, arr in result.series.items():
-                f.create_dataset(name, data=np.asarray(arr), compression="gzip",
-                                 compression_opts=4, shuffle=True)
+                _dataset(f, name, arr, _PACK)
             g = f.create_group("wake")
             for name, arr in result.wake.items():
-                g.create_dataset(name, data=np.asarray(arr))
+                _dataset(g, name, arr, _CHECK)
             if result.extra:
                 e = f.create_group("extra")
                 for name, arr in result.extra.items():
-                    e.create_dataset(name, data=np.asarray(arr))
+                    _dataset(e, name, arr, _CHECK)
+            prov = f.create_group("provenance")
+            for k, v in provenance().items():
+                prov.attrs[k] = _attr_value(v)
+        _fsync(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())   # mkstemp makes 0600; results are shared files
         os.replace(tmp, path)
+        _fsync_dir(path.parent)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _fsync(name):
+    fd = os.open(name, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _fsync_dir(folder):
+    try:
+        fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
 
 
 def _attr_value(v):
@@ -102,21 +185,60 @@ def _plain(v):
     return v
 
 
+def _why(exc):
+    """One short line describing an exception raised while reading a file."""
+    text = " ".join(str(exc).split())
+    # h5py/HDF5 messages repeat the file name, time and buffer details: keep the gist
+    for marker in (", file name =", ", filename =", " (file read failed", ", errno ="):
+        if marker in text:
+            text = text[:text.index(marker)]
+    text = text[:200]
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+
+
+def _open(path):
+    p = Path(path)
+    if not p.exists():
+        raise ResultFileError(f"{path}: no such file")
+    if p.is_dir():
+        raise ResultFileError(f"{path}: is a directory, not a result file")
+    try:
+        return h5py.File(p, "r")
+    except Exception as exc:  # anything the HDF5 library reports is a file problem
+        raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
+
+
 def read_attrs(path):
     """Only the attributes of a result file (cheap)."""
+    f = _open(path)
     try:
-        with h5py.File(path, "r") as f:
+        with f:
             return {k: _plain(v) for k, v in f.attrs.items()}
-    except FileNotFoundError:
-        raise ResultFileError(f"{path}: no such file") from None
-    except (OSError, KeyError) as exc:
-        raise ResultFileError(f"{path}: not a readable HDF5 result file ({exc})") from None
+    except Exception as exc:
+        raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
+
+
+def read_provenance(path):
+    """Attributes of the /provenance group (versions, git commit, argv); {} when absent."""
+    f = _open(path)
+    try:
+        with f:
+            if "provenance" not in f:
+                return {}
+            return {k: _plain(v) for k, v in f["provenance"].attrs.items()}
+    except Exception as exc:
+        raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
 
 
 def load(path):
-    """Read a whole result file (read-only) into a `Result`."""
+    """Read a whole result file (read-only) into a `Result`.
+
+    Raises `ResultFileError` (one line naming the file) for a missing, truncated, corrupt
+    (checksum mismatch) or inconsistent file (see `check_result`).
+    """
+    f = _open(path)
     try:
-        with h5py.File(path, "r") as f:
+        with f:
             attrs = {k: _plain(v) for k, v in f.attrs.items()}
             if "kind" not in attrs or "alpha" not in f or "t" not in f:
                 raise ResultFileError(f"{path}: not a solver result file (missing kind/alpha/t)")
@@ -127,8 +249,36 @@ def load(path):
             extra = {k: v[()] for k, v in f["extra"].items()} if "extra" in f else {}
     except ResultFileError:
         raise
-    except FileNotFoundError:
-        raise ResultFileError(f"{path}: no such file") from None
-    except (OSError, KeyError, ValueError) as exc:
-        raise ResultFileError(f"{path}: not a readable HDF5 result file ({exc})") from None
-    return Result(attrs=attrs, alpha=alpha, series=series, wake=wake, extra=extra)
+    except Exception as exc:  # truncated/corrupt data: h5py raises OSError, KeyError, ...
+        raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
+    res = Result(attrs=attrs, alpha=alpha, series=series, wake=wake, extra=extra)
+    check_result(res, path)
+    return res
+
+
+def check_result(res, path="result"):
+    """Shapes of a loaded result are consistent; raises ResultFileError naming the problem.
+
+    Only what is present is checked (test files may omit datasets): `alpha` (m,), `t`
+    (nt,), per-step 1-D series (nt,), per-step 2-D series (nt, m), attribute `kind` a
+    known kind.
+    """
+    kind = res.attrs.get("kind")
+    if kind not in ("steady", "tack"):
+        raise ResultFileError(f"{path}: unknown kind {kind!r} (expected 'steady' or 'tack')")
+    alpha = np.asarray(res.alpha)
+    if alpha.ndim != 1 or alpha.size < 2:
+        raise ResultFileError(f"{path}: dataset alpha has shape {alpha.shape}, expected (m,)")
+    t = np.asarray(res.series["t"])
+    if t.ndim != 1:
+        raise ResultFileError(f"{path}: dataset t has shape {t.shape}, expected (nt,)")
+    nt, m = t.size, alpha.size
+    for name in SERIES_1D:
+        if name in res.series and np.shape(res.series[name]) != (nt,):
+            raise ResultFileError(f"{path}: dataset {name} has shape "
+                                  f"{np.shape(res.series[name])}, expected ({nt},)")
+    for name in SERIES_2D:
+        if name in res.series and np.shape(res.series[name]) != (nt, m):
+            raise ResultFileError(f"{path}: dataset {name} has shape "
+                                  f"{np.shape(res.series[name])}, expected ({nt}, {m})")
+    return res
