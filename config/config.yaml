@@ -82,6 +82,6 @@ figures:
 threads: 1                    # per solver run (NUMBA_NUM_THREADS / OMP_NUM_THREADS)
 
 # Default resources of the run rules (the SLURM profile may override them).
-resources:
-  steady: {runtime: 60, mem_mb: 2000}
-  tack: {runtime: 720, mem_mb: 4000}
+resources:                    # measured: ~220 MB and 10 s - 2 min per paper-resolution run
+  steady: {runtime: 30, mem_mb: 1000}
+  tack: {runtime: 120, mem_mb: 1000}

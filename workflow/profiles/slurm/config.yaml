@@ -18,19 +18,20 @@ default-resources:
   # slurm_partition: "<partition>"
   # slurm_account: "<account>"
 
-# Per-rule resources. A paper-resolution tack run is single-threaded; runtime is its
-# wall-time limit in minutes (measured times: README "Timing").
+# Per-rule resources. A paper-resolution tack run is single-threaded and needs about
+# 220 MB (measured max_rss, results/benchmarks); runtime is its wall-time limit in minutes,
+# generous against the measured 10 s - 2 min per run (README "Timing").
 set-threads:
   steady_run: 1
   tack_run: 1
 set-resources:
   steady_run:
-    runtime: 120
-    mem_mb: 2000
+    runtime: 30
+    mem_mb: 1000
     cpus_per_task: 1
   tack_run:
-    runtime: 1440
-    mem_mb: 4000
+    runtime: 120
+    mem_mb: 1000
     cpus_per_task: 1
   runs_table:
     runtime: 60
