@@ -359,3 +359,20 @@ def test_bad_figure_spec_names_the_panel(tmp_path):
                     tmp_path=tmp_path, check=False)
     assert out.returncode != 0
     assert "fig07 panel a" in out.stdout + out.stderr
+
+
+def test_run_commands_follow_the_cli_contract(tmp_path):
+    """Shell commands of the run jobs: resolution flags, --bump only at A = 0, thread counts."""
+    out = snakemake("fig04", "fig07", "-n", "-p", tmp_path=tmp_path).stdout
+    steady = [line for line in out.splitlines() if "-m solver steady" in line]
+    tack = [line for line in out.splitlines() if "-m solver tack" in line]
+    # fig. 7 needs 4 initial shapes; (R3, T0, A) = (10, 1, 5) is also a fig. 4 run: built once
+    assert len(steady) == 44 + 3 and len(tack) == 5
+    for line in steady + tack:
+        assert "NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1" in line
+        assert "--m 33 --dt 0.01 --delta 0.2 --save-dt 0.1" in line
+    assert all(("--bump 0.001" in line) == ("--A 0 " in line) for line in steady)
+    assert sum("--bump" in line for line in steady) == 11
+    for line in tack:
+        assert re.search(r"--initial \S+/steady/R1=0\.1_R3=\S+\.h5 ", line)
+        assert "--ti 5 --tf 500" in line and "--sigma 0 --chord 2" in line
