@@ -185,3 +185,109 @@ claims:
     check: n_not_flipped
     args: {R3: 100, T0: 1.0, A: 5, tack_time: 10, xi: 0, R1_in: [0.1, 10], sigma_min: 0}
     compare: exact
+  # --- statements about individual figures (runs.csv rows with these parameters)
+  - id: fig07a
+    where: "sec. 5, fig. 7(a)"
+    text: "(a) ... did not flip"
+    paper: 0
+    check: n_flipped_where
+    args: {R1: 0.1, R3: 10, T0: 1, A: 5, tack_time: 10, xi: 0}
+    compare: exact
+  - id: fig07b
+    where: "sec. 5, fig. 7(b)"
+    text: "(b) ... did not flip"
+    paper: 0
+    check: n_flipped_where
+    args: {R1: 10, R3: 10, T0: 0.1, A: 10, tack_time: 10, xi: 0}
+    compare: exact
+  - id: fig07d
+    where: "sec. 5, fig. 7(d)"
+    text: "(d) ... did flip"
+    paper: 1
+    check: n_flipped_where
+    args: {R1: 10, R3: 100, T0: 0.01, A: 5, tack_time: 10, xi: -0.2}
+    compare: exact
+  - id: fig07e
+    where: "sec. 5, fig. 7(e)"
+    text: "(e) ... did flip"
+    paper: 1
+    check: n_flipped_where
+    args: {R1: 0.01, R3: 10, T0: 1, A: 10, tack_time: 10, xi: 0}
+    compare: exact
+  - id: fig09a_never_flips
+    where: "sec. 5.1, fig. 9(a)"
+    text: "the membrane does not flip after tacking for any of the R1 values"
+    paper: 0
+    check: n_flipped_where
+    args: {R1: [1, 10, 100], R3: 10, T0: 1, A: 5, tack_time: 10, xi: 0}
+    compare: exact
+  - id: fig09d_always_flips
+    where: "sec. 5.1, fig. 9(d)"
+    text: "In this case, the membrane flips for any of the R1 values"
+    paper: 3
+    check: n_flipped_where
+    args: {R1: [1, 10, 100], R3: 10, T0: 1, A: 10, tack_time: 10, xi: 0}
+    compare: exact
+  - id: fig10_A5
+    where: "sec. 5.2, fig. 10(a)"
+    text: "At A = 5 deg the only membrane that flips is the one with both R3 and T0 large"
+    paper: 1
+    check: n_flipped_where
+    args: {R1: 0.01, R3: [10, 100], T0: [0.1, 1], A: 5, tack_time: 80, xi: 0}
+    compare: exact
+  - id: fig10_A10
+    where: "sec. 5.2, fig. 10(b)"
+    text: "A = 10 deg yields membranes that now flip when either R3 or T0 is large"
+    paper: 3
+    check: n_flipped_where
+    args: {R1: 0.01, R3: [10, 100], T0: [0.1, 1], A: 10, tack_time: 80, xi: 0}
+    compare: exact
+  - id: fig10_A20
+    where: "sec. 5.2, fig. 10(c)"
+    text: "In panel (c) with A = 20 deg all membranes flip"
+    paper: 4
+    check: n_flipped_where
+    args: {R1: 0.01, R3: [10, 100], T0: [0.1, 1], A: 20, tack_time: 80, xi: 0}
+    compare: exact
+  - id: fig11a_order
+    where: "sec. 6.1, fig. 11(a)"
+    text: "t_i{20} < t_i{10} < t_i{5} for i = 1, 2, 3"
+    paper: true
+    check: flip_time_order
+    args: {vary: A, R1: 10, R3: 100, T0: 1, A: [5, 10, 20], tack_time: 80, xi: 0.2}
+    compare: "true"
+  - id: fig11b_order
+    where: "sec. 6.1, fig. 11(b)"
+    text: "t_i{20} < t_i{10} < t_i{5} for i = 1, 2, 3"
+    paper: true
+    check: flip_time_order
+    args: {vary: A, R1: 10, R3: 100, T0: 1, A: [5, 10, 20], tack_time: 10, xi: -0.2}
+    compare: "true"
+  - id: fig14_sigma0_never_flips
+    where: "sec. 6.3, fig. 14 column 1"
+    text: "membranes that with sigma = 0 do not flip"
+    paper: 0
+    check: n_flipped_where
+    args: {R1: [0.01, 0.1, 1, 10], R3: 100, T0: 0.01, A: 5, tack_time: 10, xi: 0, sigma: 0}
+    compare: exact
+  - id: fig15a_t1
+    where: "sec. 6.3, fig. 15(a)"
+    text: "t1 is 5% smaller for sigma = 0.2"
+    paper: 0.2
+    check: fastest
+    args: {vary: sigma, measure: t1, R1: 0.1, R3: 100, T0: 1, A: 5, tack_time: 10, xi: 0, sigma: [0, 0.2, 0.4, 0.6]}
+    compare: exact
+  - id: fig15a_t2
+    where: "sec. 6.3, fig. 15(a)"
+    text: "t2 and t3 are indeed smallest with sigma = 0.4"
+    paper: 0.4
+    check: fastest
+    args: {vary: sigma, measure: t2, R1: 0.1, R3: 100, T0: 1, A: 5, tack_time: 10, xi: 0, sigma: [0, 0.2, 0.4, 0.6]}
+    compare: exact
+  - id: fig15b_t1
+    where: "sec. 6.3, fig. 15(b)"
+    text: "the membrane without overshoot (sigma = 0) flips earliest ... according to all three flip time measures"
+    paper: 0.0
+    check: fastest
+    args: {vary: sigma, measure: t1, R1: 10, R3: 100, T0: 1, A: 5, tack_time: 10, xi: 0, sigma: [0, 0.2, 0.4, 0.6]}
+    compare: exact

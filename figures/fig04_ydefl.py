@@ -40,6 +40,7 @@ def make(inputs, tables, output):
             va="top", fontsize=7, color="0.4")
     ax.set_xscale("log")
     ax.set_xlim(0.007, 7)
+    ax.set_ylim(bottom=0)
     ax.set_xlabel("$T_0$")
     ax.set_ylabel(r"$y_{\mathrm{defl}}$")
     ax.legend(loc="upper right")

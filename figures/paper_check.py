@@ -295,6 +295,49 @@ def n_not_flipped(tabs, R3, T0, A, tack_time, xi, sigma_min, R1_in=None):
     return int((~_with_groups(d)["flipped_IJ"]).sum())
 
 
+def _select(tabs, params):
+    """Rows of runs.csv (any run set) matching `params` (scalars or lists), usable ones only."""
+    df = tabs["runs"]
+    if df.empty:
+        return df
+    sel = _common.column(df, "t_reached") >= _groups.T_MIN
+    defaults = {"sigma": 0.0, "chord": 2.0}
+    for k, v in params.items():
+        col = _common.column(df, k, defaults.get(k, np.nan))
+        if k in defaults:
+            col = np.where(np.isnan(col), defaults[k], col)
+        vals = np.atleast_1d(np.asarray(v, dtype=float))
+        sel &= np.isclose(col[:, None], vals[None, :]).any(axis=1)
+    d = df[sel]
+    keys = [k for k in DYN_KEYS + ("sigma", "chord") if k in d.columns]
+    return d.drop_duplicates(subset=keys)
+
+
+def n_flipped_where(tabs, **params):
+    d = _select(tabs, params)
+    return _none_if_empty(d, int(_with_groups(d)["flipped_IJ"].sum()) if len(d) else None)
+
+
+def fastest(tabs, vary, measure, **params):
+    """Value of the varied parameter with the smallest flip-time `measure` (t1, t2 or t3)."""
+    d = _select(tabs, params)
+    if len(d) < 2:
+        return None
+    t = _common.column(d, measure)
+    if not np.isfinite(t).any():
+        return None
+    return float(_common.column(d, vary)[int(np.nanargmin(t))])
+
+
+def flip_time_order(tabs, vary, **params):
+    """True when t1, t2 and t3 all decrease as the varied parameter increases."""
+    d = _select(tabs, params)
+    if len(d) < 2:
+        return None
+    d = d.sort_values(vary)
+    return bool(all(np.all(np.diff(_common.column(d, k)) < 0) for k in TIMES))
+
+
 def n_table1_agree(tabs):
     t = tabs.get("table1")
     if t is None or t.empty or "agree_mean_y_dist" not in t.columns:

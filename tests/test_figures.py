@@ -269,6 +269,10 @@ def test_paper_check_report(data, tmp_path):
     assert by_id["n_failed"]["ours"] == 1 and by_id["n_failed"]["verdict"] == "differ"
     assert by_id["T0_star"]["ours"] == 1.75
     assert by_id["slack_C15_never_flips"]["verdict"] == "untested"
+    # synthetic runs.csv: A = 20 and (R3 = 100 or T0 = 1) at A = 10 flip (runs_table)
+    assert (by_id["fig10_A20"]["ours"], by_id["fig10_A20"]["verdict"]) == (4, "agree")
+    assert (by_id["fig10_A10"]["ours"], by_id["fig10_A10"]["verdict"]) == (3, "agree")
+    assert by_id["fig07e"]["ours"] == 1
     md = (tmp_path / "paper_check.md").read_text()
     assert "| n_failed |" in md and "**agree**" in md and "**differ**" in md
 
