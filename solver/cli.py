@@ -313,12 +313,31 @@ def _dispatch(args):
     else:
         from .api import simulate_tack
         steady = _check_initial(args.initial)
+        if not 0.0 <= float(steady.attrs["A"]) < 90.0:
+            raise InputError(f"--initial: {args.initial} has A = {steady.attrs['A']:g}; "
+                             "a tack needs 0 <= A < 90 degrees")
+        if args.tack_time < num.dt:
+            raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
+                             f"step --dt ({num.dt:g})")
         try:
+            import warnings
+
+            import numpy as np
+
             from .kinematics import Tack
-            Tack(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
-                 t_i=args.ti, chord=args.chord)
-        except ValueError as exc:
-            raise InputError(str(exc)) from None
+            with warnings.catch_warnings(), np.errstate(all="ignore"):
+                warnings.simplefilter("ignore")
+                kin = Tack(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
+                           t_i=args.ti, chord=args.chord)
+                tt = np.linspace(0.0, args.tf, 257)
+                if not (np.all(np.isfinite(kin.te_position(tt)))
+                        and np.all(np.isfinite(kin.theta_ddot(tt)))
+                        and np.all(np.isfinite(kin.chord_ddot(tt)))):
+                    raise ValueError("non-finite trailing-edge motion")
+        except (ValueError, ArithmeticError) as exc:
+            raise InputError(f"--xi/--sigma/--tack-time: no Theta(t) profile for xi = "
+                             f"{args.xi:g}, sigma = {args.sigma:g}, tack time = "
+                             f"{args.tack_time:g} ({' '.join(str(exc).split())})") from None
         if args.tf <= args.ti:
             raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
         _check_steps(args.tf, num.dt)
