@@ -38,7 +38,7 @@ def make(inputs, tables, output):
     axs[1, 0].set_ylim(0.9, 1.01)
     for sg, ls in ((0.1, "-"), (0.3, "--"), (0.5, ":")):
         _curves(axs[1, 1], 0.2, sg, th, style.GREEN, ls)
-    titles = ["spline targets, spline and blend", r"left end ($\hat t_L$)",
+    titles = [r"targets (x), spline $\hat\Theta_B$ (thin), blended $\hat\Theta$ (thick)", r"left end ($\hat t_L$)",
               r"right end ($\hat t_R$)", r"overshoot $\sigma$ ($\xi$ = 0.2)"]
     for ax, lab, ttl in zip(axs.ravel(), "abcd", titles):
         ax.set_xlabel(r"$\hat t$")
