@@ -9,7 +9,7 @@ results_dir: results
 # Paper's method (JFM 2020) does not state them; values follow DESIGN.md sec. 3 and the
 # convergence study of docs/method.md.
 numerics:
-  m: 33          # Chebyshev-Lobatto nodes
+  m: 49          # Chebyshev-Lobatto nodes (docs/convergence.md)
   dt: 0.01       # time step
   delta: 0.2     # blob radius of the free sheet
   save_dt: 0.1   # saving interval (a multiple of dt)
