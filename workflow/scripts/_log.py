@@ -7,8 +7,13 @@ import traceback
 
 @contextlib.contextmanager
 def logged(path):
-    """Redirect stdout/stderr to `path`; a failure's traceback goes there too, then re-raises."""
+    """Redirect stdout/stderr to `path`; a failure's traceback goes there too, then re-raises.
+
+    Also selects matplotlib's Agg backend and fixes SOURCE_DATE_EPOCH, so that figures
+    made by the scripts are byte-stable where matplotlib allows (issue 7, point 6).
+    """
     os.environ.setdefault("MPLBACKEND", "Agg")
+    os.environ.setdefault("SOURCE_DATE_EPOCH", "0")     # byte-stable PDF/PNG metadata
     with open(path, "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
         try:
             yield
