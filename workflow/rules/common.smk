@@ -99,8 +99,8 @@ def run_path(spec):
     raise rs.SpecError(f"run spec {spec}: kind must be 'steady' or 'tack'")
 
 
-def set_memberships():
-    """Result path -> ';'-joined set labels, for runs.csv and steady.csv."""
+def set_memberships(paths):
+    """Result path -> ';'-joined set labels of the given runs, for runs.csv and steady.csv."""
     out = {}
     for labels, path_of in ((_sweep_labels, tack_path), (_overshoot_labels, tack_path),
                             (_slack_labels, tack_path), (_steady_labels, steady_path)):
@@ -108,7 +108,7 @@ def set_memberships():
             path = path_of(dict(key))
             out.setdefault(path, [])
             out[path].extend(n for n in names if n not in out[path])
-    return {p: ";".join(n) for p, n in out.items()}
+    return {p: ";".join(out[p]) for p in paths if p in out}
 
 
 # ---- figure spec (config/figures.yaml, written by the figures engineer; docs/interfaces.md)

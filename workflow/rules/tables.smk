@@ -9,7 +9,7 @@ rule runs_table:
     log:
         f"{LOGS}/tables/runs.log",
     params:
-        sets=set_memberships(),
+        sets=set_memberships([tack_path(s) for s in SET_RUNS]),
     conda:
         "../envs/sail.yaml"
     script:
@@ -24,7 +24,7 @@ rule steady_table:
     log:
         f"{LOGS}/tables/steady.log",
     params:
-        sets=set_memberships(),
+        sets=set_memberships([steady_path(s) for s in STEADY_RUNS]),
     conda:
         "../envs/sail.yaml"
     script:
