@@ -1,8 +1,8 @@
 # SLURM profile (official snakemake-executor-plugin-slurm):
 #   snakemake all --profile workflow/profiles/slurm [--configfile config/quick.yaml]
 # Run it on the login node (inside tmux/screen): Snakemake submits one job per run with
-# sbatch and polls them. Put your partition/account in default-resources, or pass
-#   --default-resources slurm_partition=<p> slurm_account=<a>
+# sbatch and polls them. Put your partition/account in default-resources below (a
+# --default-resources on the command line would replace this whole list).
 executor: slurm
 jobs: 200                 # jobs queued at once
 latency-wait: 60          # shared-filesystem delay before outputs are visible
