@@ -11,7 +11,7 @@ circulation of the element shed this step (fixed by Kelvin's theorem).
 import numpy as np
 
 from ._jit import jit
-from .wake import INV_2PI_I, blob
+from .wake import INV_2PI_I, blob, blob_sum
 
 
 @jit
@@ -87,18 +87,6 @@ def mean_tangential_velocity(shat, R, wcheb, q, W, Kn, gnew, mu):
 @jit
 def sheet_velocity_at(z, Zn, wcheb, q, d2, out):
     """Conjugate velocity of the bound sheet at points z off the membrane (blob-regularised
-    quadrature of int g/(z - zeta) dalpha, squared radius d2[i] of the target element),
-    used to advect the free sheet."""
-    c = 1.0 / (2.0 * np.pi)
-    for i in range(z.size):
-        xr = z[i].real
-        xi = z[i].imag
-        ar = 0.0
-        ai = 0.0
-        for j in range(Zn.size):
-            dx = xr - Zn[j].real
-            dy = xi - Zn[j].imag
-            s = wcheb[j] * q[j] * c / (dx * dx + dy * dy + d2[i])
-            ar -= dy * s
-            ai -= dx * s
-        out[i] = ar + 1j * ai
+    quadrature of int g/(z - zeta) dalpha = sum_j w_j q_j/(z - zeta_j), squared radius d2[i]
+    of the target element), used to advect the free sheet."""
+    blob_sum(z, Zn, wcheb * q, Zn.size, np.zeros(Zn.size), d2, out)

@@ -24,6 +24,16 @@ from .forces import pressure_jump
 from .wake import INV_2PI_I, blob
 
 
+@jit
+def matvec(D, x, out):
+    """out = D @ x for a real matrix and a complex vector, without allocation."""
+    for i in range(x.size):
+        acc = 0j
+        for j in range(x.size):
+            acc += D[i, j] * x[j]
+        out[i] = acc
+
+
 def make_work(m):
     """Preallocated work arrays for `evaluate` (allocation stays out of the time step)."""
     c = lambda: np.zeros(m, dtype=np.complex128)  # noqa: E731
@@ -49,16 +59,9 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     for k in range(ni):
         Z[k + 1] = u[k] + 1j * u[ni + k]
     # geometry
+    matvec(D, Z, Za)
+    matvec(D, Za, Zaa)
     for i in range(m):
-        acc = 0j
-        for j in range(m):
-            acc += D[i, j] * Z[j]
-        Za[i] = acc
-    for i in range(m):
-        acc = 0j
-        for j in range(m):
-            acc += D[i, j] * Za[j]
-        Zaa[i] = acc
         sa[i] = abs(Za[i])
         shat[i] = Za[i] / sa[i]
         nhat[i] = 1j * shat[i]
@@ -96,11 +99,7 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     # membrane equation (eq. 4) at interior nodes
     for i in range(m):
         Ts[i] = (T0 + R3 * (sa[i] - 1.0)) * shat[i]
-    for i in range(m):
-        acc = 0j
-        for j in range(m):
-            acc += D[i, j] * Ts[j]
-        dTs[i] = acc
+    matvec(D, Ts, dTs)
     for k in range(ni):
         i = k + 1
         r = R1 * Ztt[i] - dTs[i] + p[i] * sa[i] * nhat[i]

@@ -33,21 +33,30 @@ def blob_radii(zw, nw, z_te, delta, taper, delta0, d2):
 
 
 @jit
-def wake_velocity_at(z, zw, gw, nw, d2, out):
-    """out[i] = conjugate velocity induced at z[i] by the first nw wake elements."""
+def blob_sum(z, zs, g, ns, d2_source, d2_target, out):
+    """out[i] = sum_k g_k conj(z_i - zs_k) / (2 pi i (|z_i - zs_k|^2 + d2_source[k] + d2_target[i])).
+
+    In real arithmetic: conj(d)/(2 pi i) = (-dy - i dx)/(2 pi)."""
     c = 1.0 / (2.0 * np.pi)
     for i in range(z.size):
         xr = z[i].real
         xi = z[i].imag
+        dt2 = d2_target[i]
         ar = 0.0
         ai = 0.0
-        for k in range(nw):
-            dx = xr - zw[k].real
-            dy = xi - zw[k].imag
-            s = gw[k] * c / (dx * dx + dy * dy + d2[k])
+        for k in range(ns):
+            dx = xr - zs[k].real
+            dy = xi - zs[k].imag
+            s = g[k] * c / (dx * dx + dy * dy + d2_source[k] + dt2)
             ar -= dy * s
             ai -= dx * s
         out[i] = ar + 1j * ai
+
+
+@jit
+def wake_velocity_at(z, zw, gw, nw, d2, out):
+    """out[i] = conjugate velocity induced at z[i] by the first nw wake elements."""
+    blob_sum(z, zw, gw, nw, d2, np.zeros(z.size), out)
 
 
 @jit
