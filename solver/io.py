@@ -5,6 +5,7 @@ Guarantees (docs/reliability.md): a result file appears at its final path only c
 Fletcher-32 checksum and the HDF5 metadata its own checksums, so a truncated or corrupt
 file is reported by `load` / `read_attrs` as one `ResultFileError` line, never a crash.
 """
+import hashlib
 import json
 import os
 import platform
@@ -130,6 +131,9 @@ def write_result(path, result):
             prov = f.create_group("provenance")
             for k, v in provenance().items():
                 prov.attrs[k] = _attr_value(v)
+            # string attributes live in the global heap, which HDF5 does not checksum:
+            # a digest of all attributes, itself in a checksummed object header
+            prov.attrs[DIGEST] = np.frombuffer(_digest(f), dtype=np.uint8)
         _fsync(tmp)
         os.chmod(tmp, 0o666 & ~_umask())   # mkstemp makes 0600; results are shared files
         os.replace(tmp, path)
@@ -165,6 +169,29 @@ def _fsync_dir(folder):
         pass
     finally:
         os.close(fd)
+
+
+DIGEST = "attrs_sha256"
+
+
+def _digest(f):
+    """SHA-256 of the root and /provenance attributes as read back (canonical JSON)."""
+    items = [("", k, _plain(v)) for k, v in f.attrs.items()]
+    if "provenance" in f:
+        items += [("provenance", k, _plain(v)) for k, v in f["provenance"].attrs.items()
+                  if k != DIGEST]
+    text = json.dumps(sorted(items, key=lambda x: (x[0], x[1])),
+                      default=lambda o: repr(o.tolist() if hasattr(o, "tolist") else o))
+    return hashlib.sha256(text.encode("utf-8", "surrogatepass")).digest()
+
+
+def _verify(f, path):
+    """Raise ResultFileError if the attribute digest (when the file has one) mismatches."""
+    if "provenance" not in f or DIGEST not in f["provenance"].attrs:
+        return
+    stored = bytes(np.asarray(f["provenance"].attrs[DIGEST], dtype=np.uint8))
+    if stored != _digest(f):
+        raise ResultFileError(f"{path}: corrupt file (attribute checksum mismatch)")
 
 
 def _attr_value(v):
@@ -213,7 +240,10 @@ def read_attrs(path):
     f = _open(path)
     try:
         with f:
+            _verify(f, path)
             return {k: _plain(v) for k, v in f.attrs.items()}
+    except ResultFileError:
+        raise
     except Exception as exc:
         raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
 
@@ -225,7 +255,10 @@ def read_provenance(path):
         with f:
             if "provenance" not in f:
                 return {}
-            return {k: _plain(v) for k, v in f["provenance"].attrs.items()}
+            _verify(f, path)
+            return {k: _plain(v) for k, v in f["provenance"].attrs.items() if k != DIGEST}
+    except ResultFileError:
+        raise
     except Exception as exc:
         raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
 
@@ -239,6 +272,7 @@ def load(path):
     f = _open(path)
     try:
         with f:
+            _verify(f, path)
             attrs = {k: _plain(v) for k, v in f.attrs.items()}
             if "kind" not in attrs or "alpha" not in f or "t" not in f:
                 raise ResultFileError(f"{path}: not a solver result file (missing kind/alpha/t)")

@@ -202,9 +202,12 @@ def test_truncated_file(real_file, tmp_path, frac):
 
 
 def test_byte_flips_never_crash_summary(real_file, tmp_path):
-    """Flip one bit at 200 places: a one-line error or a valid summary, never a traceback.
-    HDF5 metadata checksums and Fletcher-32 on the data catch most flips."""
+    """Flip one bit at 200 places: a one-line error, or -- for a flip in unused bytes -- the
+    unchanged summary; never a traceback, never silently changed numbers. HDF5 metadata
+    checksums, Fletcher-32 on the data and the attribute digest catch the rest."""
     data = real_file.read_bytes()
+    rc, out, _ = run_summary(real_file)
+    original = json.loads(out)
     rng = np.random.default_rng(20261214)
     bad = tmp_path / "flip.h5"
     detected = 0
@@ -215,7 +218,7 @@ def test_byte_flips_never_crash_summary(real_file, tmp_path):
         bad.write_bytes(bytes(b))
         rc, out, err = run_summary(bad)
         if rc == 0:
-            json.loads(out)
+            assert json.loads(out) == original, f"silent change from a flip at byte {off}"
         else:
             assert_one_line_error(rc, err, "flip.h5")
             detected += 1
@@ -234,6 +237,23 @@ def test_flipped_data_byte_is_detected_by_checksum(tmp_path):
     path.write_bytes(bytes(b))
     with pytest.raises(ResultFileError, match="r.h5"):
         load(path)
+
+
+@pytest.mark.parametrize("text", [b"completed", b"steady", b"numpy"])
+def test_flipped_string_attribute_is_detected(real_file, tmp_path, text):
+    """Variable-length strings live in HDF5's global heap, which has no checksum; the
+    attribute digest in /provenance catches a change there."""
+    b = bytearray(real_file.read_bytes())
+    off = bytes(b).index(text)
+    b[off + 1] ^= 0x04
+    bad = tmp_path / "s.h5"
+    bad.write_bytes(bytes(b))
+    with pytest.raises(ResultFileError, match="checksum"):
+        load(bad)
+    with pytest.raises(ResultFileError, match="checksum"):
+        read_attrs(bad)
+    with pytest.raises(ResultFileError, match="checksum"):
+        sio.read_provenance(bad)
 
 
 def _hdf5(path, build):

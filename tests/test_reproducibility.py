@@ -55,7 +55,8 @@ def contents(path):
 
 
 #: provenance that legitimately differs when the repository got a commit between two runs
-COMMIT_ATTRS = {"@git_commit", "provenance@git_commit", "provenance@git_dirty"}
+COMMIT_ATTRS = {"@git_commit", "provenance@git_commit", "provenance@git_dirty",
+                "provenance@attrs_sha256"}
 
 
 def assert_same_data(a, b, ignore=()):
@@ -70,7 +71,7 @@ def assert_same_data(a, b, ignore=()):
     assert set(aa) == set(ab)
     for k in set(aa) - set(ignore):
         same = np.array_equal(aa[k], ab[k], equal_nan=True) if isinstance(
-            aa[k], (float, np.floating)) else aa[k] == ab[k]
+            aa[k], (float, np.floating, np.ndarray)) else aa[k] == ab[k]
         assert same, f"attribute {k}: {aa[k]!r} != {ab[k]!r}"
     return da
 
