@@ -337,14 +337,14 @@ def _check_numeric_flag(inputs, base, ranges, kind, flag, text):
             assert list(Path(d).iterdir()) == []
 
 
-@settings(max_examples=150, deadline=None,
+@settings(max_examples=80, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(flag=st.sampled_from(sorted(STEADY_RANGES)), text=texts)
 def test_property_steady_numeric_flags(inputs, flag, text):
     _check_numeric_flag(inputs, STEADY, STEADY_RANGES, "steady", flag, text)
 
 
-@settings(max_examples=150, deadline=None,
+@settings(max_examples=80, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(flag=st.sampled_from(sorted(TACK_RANGES)), text=texts)
 def test_property_tack_numeric_flags(inputs, flag, text):

@@ -327,3 +327,24 @@ def test_summary_subprocess_exit_status(real_file, tmp_path):
                        capture_output=True, text=True, cwd=REPO, timeout=120)
     assert_one_line_error(r.returncode, r.stderr, "half.h5")
     assert r.stdout == ""
+
+
+def test_readers_open_read_only(real_file, monkeypatch):
+    """Tables and figures read through load/read_attrs/read_provenance: mode 'r' only, and
+    the file's bytes and mtime are untouched (parallel readers never race a writer)."""
+    modes = []
+    real_open = h5py.File
+
+    def spy(name, mode="r", *args, **kwargs):
+        modes.append(mode)
+        return real_open(name, mode, *args, **kwargs)
+
+    before, mtime = real_file.read_bytes(), real_file.stat().st_mtime_ns
+    monkeypatch.setattr(sio.h5py, "File", spy)
+    load(real_file)
+    read_attrs(real_file)
+    sio.read_provenance(real_file)
+    from solver.tables import summarize_file
+    summarize_file(real_file)
+    assert modes and set(modes) == {"r"}
+    assert real_file.read_bytes() == before and real_file.stat().st_mtime_ns == mtime
