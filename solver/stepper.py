@@ -239,9 +239,13 @@ class Membrane:
             Zp = np.asarray(self.shape(t1), dtype=np.complex128)
             wake_velocity_at(Zp, self.zw, self.gw, nw, self.d2w, W)
             F = np.empty(2 * (m - 2))
-            gnew, znew = evaluate(self._unknowns(Zp), zte, self.ops, hist, self._wake_tuple(h),
-                                  self._phys(), True, self.work, F)
-            status, its, nj = 0, 0, 0
+            try:
+                gnew, znew = evaluate(self._unknowns(Zp), zte, self.ops, hist,
+                                      self._wake_tuple(h), self._phys(), True, self.work, F)
+                status = 0 if np.all(np.isfinite(F)) else 2
+            except np.linalg.LinAlgError:
+                status, gnew, znew = 2, 0.0, 0j
+            its, nj = 0, 0
         else:
             Zpred = self._predict(h)
             Zpred[-1] = zte
@@ -249,9 +253,12 @@ class Membrane:
             u = self._unknowns(Zpred)
             if self.jac_h != a0:
                 self.have_jac = False
-            status, its, nj, gnew, znew = newton(
-                u, zte, self.ops, hist, self._wake_tuple(h), self._phys(), True, self.work,
-                self.Jinv, self.have_jac, self.num.newton_tol, self.num.newton_maxit)
+            try:
+                status, its, nj, gnew, znew = newton(
+                    u, zte, self.ops, hist, self._wake_tuple(h), self._phys(), True, self.work,
+                    self.Jinv, self.have_jac, self.num.newton_tol, self.num.newton_maxit)
+            except np.linalg.LinAlgError:      # singular or non-finite Jacobian / flow matrix
+                status, its, nj, gnew, znew = 2, 0, 1, 0.0, 0j
         self.n_iter += its
         self.n_jac += nj
         if nj:
@@ -260,7 +267,8 @@ class Membrane:
         if status != 0 or not np.all(np.isfinite(sa)) or sa.max() > 20.0:
             self.zw[:nw] = zw_save
             self.have_jac = False
-            reason = "Newton did not converge" if status != 0 else "runaway stretch or non-finite state"
+            reason = {1: "Newton did not converge", 2: "singular or non-finite linear system"}.get(
+                status, "runaway stretch or non-finite state")
             raise PhysicsFailure(f"{reason} at t = {t1:.6g} (h = {h:.3g})")
         self.have_jac = True
         Z = self.work[0].copy()
@@ -355,6 +363,7 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None
         except PhysicsFailure as exc:
             status, reason = "failed", str(exc)
             break
+        sim.t = t_start + n * dt          # on the grid: no drift from summing steps
         now = time.perf_counter()
         if n % nsave == 0 or n == n_total:
             f = sim.frame()

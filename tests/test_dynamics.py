@@ -141,3 +141,27 @@ def test_long_steady_run_drag_decays():
     Z = f["x"] + 1j * f["y"]
     sa = np.abs(ch.diff_matrix(m) @ Z)
     assert (sa.max() - sa.min()) / sa.mean() < 1e-2
+
+
+def test_singular_system_is_a_physics_failure_not_a_crash(steady_small):
+    from solver.kinematics import Tack
+    from solver.stepper import PhysicsFailure
+    num = Numerics(m=17, dt=0.02, save_dt=0.2)
+    Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
+    sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0), num, Z0)
+    sim.add_starting_vortex(1.0 + 1e4)
+    sim.advance(num.dt)
+    t = sim.t
+    sim.Z1[4] = np.nan
+    sim.have_jac = False
+    with pytest.raises(PhysicsFailure):
+        sim.advance(num.dt)
+    assert sim.t == t
+
+
+def test_run_time_stays_on_the_grid(steady_small):
+    num = Numerics(m=17, dt=0.02, save_dt=0.2)
+    r = simulate_tack(steady_small, R1=1.0, tack_time=2.0, t_i=1.0, tf=7.0, numerics=num,
+                      progress=False)
+    assert r.attrs["t_reached"] == 7.0
+    assert np.allclose(r.series["t"], 0.2 * np.arange(r.series["t"].size), atol=1e-12, rtol=0)
