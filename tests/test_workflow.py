@@ -370,7 +370,8 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     assert len(steady) == 44 + 3 and len(tack) == 5
     for line in steady + tack:
         assert "NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1" in line
-        assert "--m 33 --dt 0.01 --delta 0.2 --save-dt 0.1" in line
+        num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
+        assert f"--m {num['m']} --dt {num['dt']:g} --delta {num['delta']:g} --save-dt {num['save_dt']:g}" in line
     assert all(("--bump 0.001" in line) == ("--A 0 " in line) for line in steady)
     assert sum("--bump" in line for line in steady) == 11
     for line in tack:
