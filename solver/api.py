@@ -61,12 +61,23 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
         zte = complex(-1.0 + 2.0 * np.exp(-1j * np.deg2rad(A)))
         seeds = [Zr]
         if A == 0 and bump != 0:
-            # the flat state is always a solution at A = 0: seed the hump on the bump's side
-            seeds.insert(0, Zr.real + 1j * np.sign(bump) * 0.3 * (1.0 - a * a))
+            # y -> -y maps steady states to steady states at A = 0: put the ramp's hump on
+            # the bump's side, and add finite humps in case the ramp is still near flat
+            side = np.sign(bump)
+            if np.sign(Zr.imag[np.argmax(np.abs(Zr.imag))]) != side:
+                seeds = [np.conj(Zr)]
+            seeds += [a + 1j * side * h * (1.0 - a * a) for h in (0.6, 0.3)]
         best = None
         for seed in seeds:
             Zs, ok, _ = steady_solve(R3, T0, zte, seed, num)
-            if ok and (best is None or _y_defl(Zs) > _y_defl(best) + 1e-6):
+            if not ok:
+                continue
+            if A == 0 and bump != 0 and _y_defl(Zs) > 1e-6:
+                if np.sign(Zs.imag[np.argmax(np.abs(Zs.imag))]) != np.sign(bump):
+                    continue
+            # the largest deflection wins (at A = 0 the flat state and S-shaped states
+            # are steady too)
+            if best is None or _y_defl(Zs) > 1.001 * _y_defl(best) + 1e-9:
                 best = Zs
         if best is not None:
             converged = True

@@ -165,3 +165,13 @@ def test_run_time_stays_on_the_grid(steady_small):
                       progress=False)
     assert r.attrs["t_reached"] == 7.0
     assert np.allclose(r.series["t"], 0.2 * np.arange(r.series["t"].size), atol=1e-12, rtol=0)
+
+
+def test_zero_angle_steady_hump_is_on_the_bump_side():
+    num = Numerics(m=17, dt=0.02, save_dt=0.5)
+    for bump in (1e-3, -1e-3):
+        r = simulate_steady(10.0, 0.1, 0.0, tf=10.0, numerics=num, bump=bump, progress=False)
+        y = r.series["y"][-1]
+        assert r.attrs["steady_converged"] == 1
+        assert np.sign(y[np.argmax(np.abs(y))]) == np.sign(bump)
+        assert np.abs(y).max() > 0.1
