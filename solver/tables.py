@@ -60,6 +60,15 @@ def _membership(sets):
             "slack": "slack" in kinds}
 
 
+def _summaries(paths, kind, summarize):
+    """(path, summary) for each file, refusing a file of another kind."""
+    for p in paths:
+        summary = summarize(p)
+        if summary.get("kind", kind) != kind:
+            raise ValueError(f"{p}: a {summary.get('kind')} run in the table of {kind} runs")
+        yield p, summary
+
+
 def build_runs_table(paths, sets=None, summarize=summarize_file):
     """DataFrame with one row per tack result file (columns RUNS_COLUMNS), sorted by parameters.
 
@@ -68,10 +77,7 @@ def build_runs_table(paths, sets=None, summarize=summarize_file):
     """
     sets = sets or {}
     rows = []
-    for p in paths:
-        summary = summarize(p)
-        if summary.get("kind", "tack") != "tack":
-            raise ValueError(f"{p}: a {summary.get('kind')} run in the table of tack runs")
+    for p, summary in _summaries(paths, "tack", summarize):
         labels = sets.get(str(p), "")
         r = row(summary, p, TACK_PARAMS, TACK_RESULTS, labels)
         r.update(_membership(labels))
@@ -84,10 +90,7 @@ def build_steady_table(paths, sets=None, summarize=summarize_file):
     """DataFrame with one row per steady result file (columns STEADY_COLUMNS), sorted by parameters."""
     sets = sets or {}
     rows = []
-    for p in paths:
-        summary = summarize(p)
-        if summary.get("kind", "steady") != "steady":
-            raise ValueError(f"{p}: a {summary.get('kind')} run in the table of steady runs")
+    for p, summary in _summaries(paths, "steady", summarize):
         rows.append(row(summary, p, STEADY_PARAMS, STEADY_RESULTS, sets.get(str(p), "")))
     df = pd.DataFrame(rows, columns=list(STEADY_COLUMNS))
     return df.sort_values(["R3", "A", "T0", "R1"], kind="stable", ignore_index=True)
