@@ -45,6 +45,16 @@ def _m(arr):
     return m
 
 
+def _one_frame(x, y, name):
+    """(x, y) as float arrays of one frame (m,), and the operators of _ops(m)."""
+    m = _m(x)
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.ndim != 1:
+        raise ValueError(f"{name} takes one frame (m,)")
+    return x, y, _ops(m)
+
+
 # ----------------------------------------------------------------------------- geometry
 
 def chord_frame(x, y):
@@ -108,12 +118,7 @@ def tangent_extremum(x, y):
     them the one with the largest |theta - Theta_chord| (Theta_chord = angle of the
     chord line) is returned as (alpha*, theta*); (nan, nan) when theta is monotone.
     """
-    m = _m(x)
-    D, _, fine, E = _ops(m)
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    if x.ndim != 1:
-        raise ValueError("tangent_extremum takes one frame (m,)")
+    x, y, (D, _, fine, E) = _one_frame(x, y, "tangent_extremum")
     x1, y1 = D @ x, D @ y
     x2, y2 = D @ x1, D @ y1
     X1, Y1, X2, Y2 = E @ x1, E @ y1, E @ x2, E @ y2
@@ -192,12 +197,7 @@ def closest_arc(x, y):
     0 <= kappa_bar <= 1. The minimum is bracketed on a grid of 401 curvatures and
     polished by a root-find of dJ/dk, so an exact arc returns its curvature to round-off.
     """
-    m = _m(x)
-    D, w, _, _ = _ops(m)
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    if x.ndim != 1:
-        raise ValueError("closest_arc takes one frame (m,)")
+    x, y, (D, w, _, _) = _one_frame(x, y, "closest_arc")
     X, Y, c = chord_frame(x, y)
     if not (np.all(np.isfinite(X)) and np.all(np.isfinite(Y))) or c <= 0.0:
         return math.nan, 0
