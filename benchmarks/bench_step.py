@@ -9,9 +9,7 @@ import argparse
 import platform
 import time
 
-import numpy as np
 
-from solver import chebyshev as ch
 from solver.api import simulate_steady, simulate_tack
 from solver.kinematics import Tack
 from solver.stepper import Membrane, Numerics

@@ -8,7 +8,7 @@ A is in degrees. Both return a `solver.io.Result`; `solver.io.write_result` stor
 import numpy as np
 
 from . import chebyshev as ch
-from .io import Result
+from .io import SERIES_1D, SERIES_2D, Result
 from .kinematics import Ramp, Tack
 from .stepper import (STARTING_VORTEX_DISTANCE, Membrane, Numerics, numerics_attrs, run,
                       stack, steady_solve)
@@ -17,10 +17,9 @@ T_RAMP_DEFAULT = 40.0
 
 
 def _series(frames):
+    """Saved frames -> the per-step datasets of docs/hdf5.md (io.SERIES_1D + io.SERIES_2D)."""
     S = stack(frames)
-    return {k: S[k] for k in ("t", "x", "y", "p", "gamma", "lift", "drag", "lift_noLES",
-                              "drag_noLES", "theta", "chord", "gamma_bound", "wall_time",
-                              "n_wake")}
+    return {k: S[k] for k in SERIES_1D + SERIES_2D}
 
 
 def _y_defl(Z):

@@ -11,7 +11,7 @@ circulation of the element shed this step (fixed by Kelvin's theorem).
 import numpy as np
 
 from ._jit import jit
-from .wake import INV_2PI_I, blob, blob_sum
+from .wake import INV_2PI_I, blob_sum
 
 
 @jit
