@@ -131,13 +131,15 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
     Iterates u <- u - Jinv F(u); u is accepted when the next correction would be below
     tol * max(1, max|u|) (so the work arrays hold the evaluation at the accepted u). The Jacobian is
     rebuilt at most once per call. Jinv is updated in place and carries over to the next
-    step, so the Jacobian is reused across steps.
+    step, so the Jacobian is reused across steps. The iteration itself allocates nothing.
     Returns (status, iterations, n_jacobians, Gamma_new, z_new); status 0 = converged.
     """
     n = u.size
     F = np.empty(n)
     Fold = np.empty(n)
-    J = np.empty((n, n))
+    du = np.empty(n)
+    Jy = np.empty(n)
+    sJ = np.empty(n)
     u0 = u.copy()
     njac = 0
     total = 0
@@ -146,6 +148,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
             for k in range(n):
                 u[k] = u0[k]
         if not have_jac or attempt == 1:
+            J = np.empty((n, n))
             evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
             jacobian(u, zte, ops, hist, wake, phys, unsteady, work, F, J)
             Jinv[:, :] = np.linalg.inv(J)
@@ -156,10 +159,19 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
         # (re-)evaluate at u: jacobian() leaves the work arrays at a perturbed point
         gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
         for it in range(maxit):
-            if not np.all(np.isfinite(F)):
+            finite = True
+            for k in range(n):
+                if not np.isfinite(F[k]):
+                    finite = False
+            if not finite:
                 break
-            du = Jinv @ F
-            step = np.max(np.abs(du))
+            step = 0.0
+            for r in range(n):
+                acc = 0.0
+                for c in range(n):
+                    acc += Jinv[r, c] * F[c]
+                du[r] = acc
+                step = max(step, abs(acc))
             if step < tol * scale:
                 # converged: accept u, whose evaluation (work arrays) is current
                 return 0, total, njac, gnew, znew
@@ -168,15 +180,27 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
             prev = step
             for k in range(n):
                 u[k] -= du[k]
+                Fold[k] = F[k]
             total += 1
-            Fold[:] = F
             gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
-            # Broyden update of the inverse with s = -du, y = F - Fold
-            y = F - Fold
-            Jy = Jinv @ y
-            sJy = -(du @ Jy)
+            # Broyden update of the inverse with s = -du, y = F - Fold:
+            # Jinv += (s - Jinv y) (s^T Jinv) / (s^T Jinv y)
+            sJy = 0.0
+            for r in range(n):
+                acc = 0.0
+                for c in range(n):
+                    acc += Jinv[r, c] * (F[c] - Fold[c])
+                Jy[r] = acc
+                sJy -= du[r] * acc
             if sJy != 0.0:
-                sJ = -(du @ Jinv)
-                corr = (-du - Jy) / sJy
-                Jinv += np.outer(corr, sJ)
+                for c in range(n):
+                    sJ[c] = 0.0
+                for r in range(n):
+                    d = du[r]
+                    for c in range(n):
+                        sJ[c] -= d * Jinv[r, c]
+                for r in range(n):
+                    corr = (-du[r] - Jy[r]) / sJy
+                    for c in range(n):
+                        Jinv[r, c] += corr * sJ[c]
     return 1, total, njac, 0.0, 0j
