@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from solver import chebyshev as ch
+from solver import diagnostics as dg
 from solver.api import simulate_steady, simulate_tack
 from solver.kinematics import Ramp
 from solver.stepper import Membrane, Numerics, run, stack, steady_solve
@@ -36,13 +37,42 @@ def test_wagner_impulsive_start_default_resolution():
 
 
 def test_wagner_error_shrinks_with_time_step():
-    """With delta0 = dt/2 the early-time error is first order in dt (docs/validation.md)."""
+    """With delta0 = dt/2 the error at t = 5 falls as dt goes 0.02 -> 0.005 (below that it
+    levels off at 0.2-0.35 %; docs/validation.md)."""
     errs = []
     for dt in (0.02, 0.01, 0.005):
         t, phi, _ = wagner_lift(Numerics(dt=dt, save_dt=0.1), t_end=5.0)
         errs.append(abs(np.interp(5.0, t, phi) / WAGNER[5.0] - 1))
     assert errs[0] > errs[1] > errs[2]
     assert errs[2] < 0.6 * errs[0] and errs[0] < 0.01
+
+
+def test_non_flipping_tack_is_converged_in_dt_at_the_default():
+    """docs/convergence.md: the group-B tack (R3 = 10, T0 = 0.1, A = 5 deg, R1 = 1,
+    tack_time = 10) changes by < 0.5 % over its whole history when dt is halved from the
+    default (measured 1.1e-3 in y_mid, 2.5e-3 in lift at t_f = 50), and by less than when
+    dt is doubled from dt/2 to dt (the step refinement converges)."""
+    base = Numerics()
+    st = simulate_steady(10.0, 0.1, 5.0, numerics=base, progress=False)
+    runs = {}
+    for dt in (0.02, 0.01, 0.005):
+        num = Numerics(dt=dt)
+        r = simulate_tack(st, R1=1.0, tack_time=10.0, xi=0.0, tf=30.0, numerics=num,
+                          progress=False)
+        assert r.attrs["status"] == "completed"
+        runs[dt] = r.series
+    t = runs[0.01]["t"]
+
+    def diff(a, b, key):
+        fa = dg.y_mid(runs[a]["y"]) if key == "y_mid" else runs[a][key]
+        fb = dg.y_mid(runs[b]["y"]) if key == "y_mid" else runs[b][key]
+        fb = np.interp(t, runs[b]["t"], fb)
+        return np.max(np.abs(np.interp(t, runs[a]["t"], fa) - fb)) / np.max(np.abs(fb))
+
+    for key in ("y_mid", "lift"):
+        fine = diff(0.005, 0.01, key)
+        assert fine < 5e-3, (key, fine)
+        assert fine < diff(0.02, 0.01, key), key
 
 
 @pytest.fixture(scope="module")
