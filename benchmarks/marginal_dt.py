@@ -3,13 +3,13 @@
 
 The case (R3 = 10, T0 = 1, A = 10 deg, R1 = 1, tack_time = 10, xi = 0, t_f = 50) flips at
 t ~ 34 through a slow instability, so a small change in the forcing moves the flip time.
-The script runs it at dt = 0.02 ... 0.0025 (the finest is the reference) and, at the
-default dt, with T0 and A perturbed by 0.5 %, and prints per run: the flip time t_cross
+The script runs it at dt = 0.02 ... 0.0025 (the finest is the reference), at m = 65 and 97,
+and, at the default dt, with T0 and A perturbed by 0.5 %, and prints per run: the flip time t_cross
 (first downward zero of y_mid after t = 15, linearly interpolated), y_mid(t_f), and the
 max over t of |y_mid - y_mid_ref| / max|y_mid_ref| before the flip (t < 30) and over the
-whole history. Takes ~1 min on one core.
+whole history. Takes ~2 min on one core.
 
-    python benchmarks/marginal_dt.py
+    python benchmarks/marginal_dt.py [--shedding segment]
 """
 import argparse
 import time
@@ -19,7 +19,7 @@ import numpy as np
 
 from solver import diagnostics as dg
 from solver.api import simulate_steady, simulate_tack
-from solver.stepper import Numerics
+from solver.stepper import SHEDDING, Numerics
 
 CASE = dict(R3=10.0, T0=1.0, A=10.0)
 TACK = dict(R1=1.0, tack_time=10.0, xi=0.0)
@@ -44,16 +44,21 @@ def flip_time(t, ym, after=15.0):
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--tf", type=float, default=50.0, help="tack final time (default 50)")
+    p.add_argument("--shedding", choices=SHEDDING, default=Numerics.shedding,
+                   help="model of the newest shed vorticity (default %(default)s)")
     args = p.parse_args()
-    base = Numerics()
+    base = Numerics(shedding=args.shedding)
     runs = {f"dt = {dt:g}": run(replace(base, dt=dt), args.tf) for dt in (0.02, 0.01, 0.005, 0.0025)}
+    for m in (65, 97):
+        runs[f"m = {m}"] = run(replace(base, m=m), args.tf)
     runs["T0 + 0.5 %"] = run(base, args.tf, T0=CASE["T0"] * 1.005)
     runs["T0 - 0.5 %"] = run(base, args.tf, T0=CASE["T0"] * 0.995)
     runs["A + 0.5 %"] = run(base, args.tf, A=CASE["A"] * 1.005)
     tr, yr, _ = runs["dt = 0.0025"]
     scale = np.max(np.abs(yr))
     print(f"Marginal snap-through {CASE}, {TACK}, t_f = {args.tf:g}; reference: dt = 0.0025; "
-          f"other knobs at their defaults (m = {base.m}, delta0 = {base.delta0_ratio} dt)\n")
+          f"shedding = {base.shedding}; other knobs at their defaults (m = {base.m}, dt = {base.dt}, "
+          f"delta0 = {base.delta0_ratio} dt)\n")
     print("| run | wall s | t_cross | y_mid(t_f) | max diff t < 30 | max diff, whole history |")
     print("|---|---|---|---|---|---|")
     for name, (t, ym, wall) in runs.items():

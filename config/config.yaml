@@ -13,6 +13,7 @@ numerics:
   dt: 0.01       # time step
   delta: 0.2     # blob radius of the free sheet
   save_dt: 0.1   # saving interval (a multiple of dt)
+  shedding: point  # newest shed vorticity: point (blob at the TE) or segment (docs/convergence.md)
 
 # Steady runs (ramp of eq. 10, eta = 5): figs. 2, 4, 5, 6, 18 and the initial shapes of every tack.
 steady:

@@ -10,7 +10,7 @@ import numpy as np
 from . import chebyshev as ch
 from .io import SERIES_1D, SERIES_2D, Result
 from .kinematics import Ramp, Tack
-from .stepper import (STARTING_VORTEX_DISTANCE, Membrane, Numerics, numerics_attrs, run,
+from .stepper import (STARTING_VORTEX_DISTANCE, Membrane, Numerics, no_free_sheet, numerics_attrs, run,
                       stack, steady_solve)
 
 T_RAMP_DEFAULT = 40.0
@@ -172,7 +172,7 @@ def flow_on_shape(Z, numerics=None):
     F = np.empty(u.size)
     zc = np.zeros(m, dtype=np.complex128)
     hist = (0.0, 0.0, 0.0, zc, zc, zc, zc, np.zeros(m), np.zeros(m))
-    wake = (np.zeros(1, dtype=np.complex128), np.zeros(1), np.zeros(1), 0, num.delta ** 2, 0.0, 1.0)
+    wake = no_free_sheet(num.delta ** 2)
     evaluate(u, Z[-1], ops, hist, wake, (0.0, 0.0, 0.0), False, work, F)
     Ft, F0 = forces(work[19], work[5], work[4], work[3], ops[5], work[13])
     return dict(lift=Ft.imag, drag=Ft.real, lift_noLES=F0.imag, drag_noLES=F0.real,

@@ -13,7 +13,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .stepper import Numerics
+from .stepper import SHEDDING, Numerics
 
 DEFAULTS = Numerics()
 
@@ -122,6 +122,10 @@ def _add_numerics(p):
     g.add_argument("--save-dt", type=_finite("--save-dt", 0, None, lo_open=True),
                    default=DEFAULTS.save_dt,
                    help=f"interval between saved steps, a multiple of --dt (default {DEFAULTS.save_dt})")
+    g.add_argument("--shedding", choices=SHEDDING, default=DEFAULTS.shedding,
+                   help="model of the vorticity shed in the current step: 'point' (one blob at "
+                        "the trailing edge) or 'segment' (a uniform segment behind it, less "
+                        f"sensitive to --dt; docs/convergence.md) (default {DEFAULTS.shedding})")
     g.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     c = p.add_argument_group("restart (docs/reliability.md)")
     c.add_argument("--checkpoint", default=None,
@@ -184,7 +188,8 @@ def build_parser():
 
 def _numerics(args):
     try:
-        return Numerics(m=args.m, dt=args.dt, delta=args.delta, save_dt=args.save_dt).validate()
+        return Numerics(m=args.m, dt=args.dt, delta=args.delta, save_dt=args.save_dt,
+                        shedding=args.shedding).validate()
     except ValueError as exc:
         msg = str(exc).replace("_", "-").replace(" dt (", " --dt (")
         raise InputError(f"--{msg}") from None

@@ -9,7 +9,8 @@ at the interior nodes. Time derivatives are variable-step BDF2:
 Argument bundles (numba tuples):
     ops  = (alpha, sq, D, P, G, wcheb, top, inv_da)    inv_da[i, j] = 1/(alpha_i - alpha_j), 0 on the diagonal
     hist = (a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2)       time history of zeta, d_t zeta, Gamma(alpha)
-    wake = (zw, gw, d2w, nw, d2new, place, dt)            free sheet at t^{n+1} (d2: squared blob radii)
+    wake = (zw, gw, d2w, nw, d2new, place, dt, segment)   free sheet at t^{n+1} (d2: squared blob radii);
+                                                          segment: newest vorticity as a segment (docs/method.md)
     phys = (R1, R3, T0)
     work = (Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs)
 The free-sheet velocity at the nodes, W = work[9], is an input: the stepper evaluates it
@@ -49,7 +50,7 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     """Residual F(u) (length 2(m-2)); fills `work`. Returns (Gamma_new, z_new)."""
     alpha, sq, D, P, G, wcheb, top, inv_da = ops
     a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2 = hist
-    zw, gw, d2w, nw, d2new, place, dt = wake
+    zw, gw, d2w, nw, d2new, place, dt, segment = wake
     R1, R3, T0 = phys
     Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs = work
     m = alpha.size
@@ -76,9 +77,20 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
         tau[i] = (Zt[i] * np.conj(shat[i])).real
     # flow; W (free-sheet velocity at the nodes) is set by the caller once per step
     remainder_matrix(Z, Za, Zaa, inv_da, R)
-    znew = zte + place * dt * shat[m - 1]
-    for i in range(m):
-        Kn[i] = blob(Z[i] - znew, d2new) * INV_2PI_I if unsteady else 0j
+    if segment:
+        # vorticity shed during the step: uniform on [zte, zte + dt shat_TE] (convected at
+        # the free-stream speed); velocity of a unit segment log((z-a)/(z-b))/(2 pi i (b-a)).
+        # Its tangential part vanishes at the TE node (the normal part is log-singular but
+        # is not used there). It is stored as one element at the segment's midpoint.
+        seg = dt * shat[m - 1]
+        znew = zte + 0.5 * seg
+        for i in range(m - 1):
+            Kn[i] = np.log((Z[i] - zte) / (Z[i] - zte - seg)) / seg * INV_2PI_I if unsteady else 0j
+        Kn[m - 1] = 0j
+    else:
+        znew = zte + place * dt * shat[m - 1]
+        for i in range(m):
+            Kn[i] = blob(Z[i] - znew, d2new) * INV_2PI_I if unsteady else 0j
     gsum = 0.0
     for k in range(nw):
         gsum += gw[k]

@@ -24,6 +24,7 @@ from .membrane import evaluate, jacobian, make_work, newton
 from .wake import blob_radii, coarsen, wake_self_velocity, wake_velocity_at
 
 STARTING_VORTEX_DISTANCE = 1.0e4
+SHEDDING = ("point", "segment")
 
 
 @dataclass
@@ -41,6 +42,7 @@ class Numerics:
     wake_dmin: float = 1.0      # no coarsening within this distance of the TE
     wake_eps: float = 0.05      # merge neighbours closer than wake_eps * distance to TE
     max_halvings: int = 3
+    shedding: str = "point"     # newest vorticity: "point" (blob at the TE) or "segment"
 
     def validate(self):
         if int(self.m) != self.m or self.m < 9:
@@ -49,6 +51,8 @@ class Numerics:
             v = getattr(self, name)
             if not np.isfinite(v) or v <= 0:
                 raise ValueError(f"{name} must be > 0, got {v}")
+        if self.shedding not in SHEDDING:
+            raise ValueError(f"shedding must be one of {', '.join(SHEDDING)}, got {self.shedding!r}")
         if self.save_dt < self.dt * (1 - 1e-12):
             raise ValueError(f"save_dt ({self.save_dt}) must be >= dt ({self.dt})")
         n = self.save_dt / self.dt
@@ -63,6 +67,11 @@ class Numerics:
 
 class PhysicsFailure(Exception):
     """The solve cannot proceed (Newton divergence, non-finite values, runaway stretch)."""
+
+
+def no_free_sheet(d2new=1.0):
+    """Wake tuple of `membrane.evaluate` with no free sheet (steady and flow-only solves)."""
+    return (np.zeros(1, dtype=np.complex128), np.zeros(1), np.zeros(1), 0, d2new, 0.0, 1.0, False)
 
 
 def operators(m):
@@ -184,7 +193,7 @@ class Membrane:
         n = self.num
         d2new = n.delta0 ** 2 + (n.delta ** 2 if n.taper <= 0 else
                                  n.delta ** 2 * (1 - np.exp(-(n.place * h / n.taper) ** 2)))
-        return (self.zw, self.gw, self.d2w, self.nw, d2new, n.place, h)
+        return (self.zw, self.gw, self.d2w, self.nw, d2new, n.place, h, n.shedding == "segment")
 
     def _ensure_capacity(self):
         if self.nw + 2 > self.zw.size:
@@ -408,7 +417,7 @@ def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
     J = np.empty((n, n))
     zeros_c = np.zeros(m, dtype=np.complex128)
     hist = (0.0, 0.0, 0.0, zeros_c, zeros_c, zeros_c, zeros_c, np.zeros(m), np.zeros(m))
-    wake = (np.zeros(1, dtype=np.complex128), np.zeros(1), np.zeros(1), 0, 1.0, 0.0, 1.0)
+    wake = no_free_sheet()
     phys = (0.0, float(R3), float(T0))
 
     def resid(v):

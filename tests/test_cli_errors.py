@@ -130,6 +130,7 @@ BAD = [
     (STEADY, {"--save-dt": "0.07"}, "--save-dt"), (STEADY, {"--save-dt": "0.01"}, "--save-dt"),
     (STEADY, {"--save-dt": "0"}, "--save-dt"), (STEADY, {"--dt": "0.03"}, "--save-dt"),
     (STEADY, {"--delta": "0"}, "--delta"), (STEADY, {"--delta": "6"}, "--delta"),
+    (STEADY, {"--shedding": "vortex"}, "--shedding"),
     (STEADY, {"--checkpoint-every": "0"}, "--checkpoint-every"),
     # flags
     (STEADY, {"--R3": None}, "--R3"), (STEADY, {"--A": None}, "--A"),

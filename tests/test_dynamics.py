@@ -75,6 +75,33 @@ def test_non_flipping_tack_is_converged_in_dt_at_the_default():
         assert fine < diff(0.02, 0.01, key), key
 
 
+def test_wagner_segment_shedding_is_independent_of_dt_and_converges_in_m():
+    """Newest vorticity as a segment (docs/convergence.md): the error at t = 5 changes by
+    0.02 % between dt = 0.02 and 0.005 (point shedding: 0.54 %) and falls with m
+    (0.68 % at m = 33, 0.51 % at 49, 0.42 % at 65)."""
+    errs = {}
+    for m, dt in ((49, 0.02), (49, 0.005), (33, 0.01), (65, 0.01)):
+        t, phi, sim = wagner_lift(Numerics(m=m, dt=dt, save_dt=0.1, shedding="segment"), t_end=5.0)
+        errs[m, dt] = np.interp(5.0, t, phi) / WAGNER[5.0] - 1
+        assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
+        if m == 49:
+            assert abs(np.interp(2.0, t, phi) / WAGNER[2.0] - 1) < 0.03
+    assert abs(errs[49, 0.02] - errs[49, 0.005]) < 1e-3
+    assert 0 < errs[65, 0.01] < errs[49, 0.005] < errs[33, 0.01] < 0.01
+
+
+def test_segment_shedding_holds_kelvin_in_a_tack(steady_small):
+    from solver.kinematics import Tack
+    num = Numerics(m=17, dt=0.02, save_dt=0.2, shedding="segment")
+    Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
+    sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2, t_i=1.0), num, Z0)
+    sim.add_starting_vortex(1.0 + 1e4)
+    for _ in range(300):
+        sim.advance(num.dt)
+        assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
+    assert np.all(np.isfinite(sim.Z1))
+
+
 @pytest.fixture(scope="module")
 def steady_small():
     num = Numerics(m=17, dt=0.02, save_dt=0.2)

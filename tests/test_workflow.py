@@ -259,6 +259,7 @@ BAD = [
     (("threads",), 0, "threads"),
     (("resources", "tack", "runtime"), "1h", "runtime"),
     (("colour",), "blue", "colour"),
+    (("numerics", "shedding"), "vortex", "shedding"),
     (("sweeps",), {"paper": {}}, "sweeps"),
 ]
 
@@ -339,6 +340,14 @@ def test_run_names_are_parameter_functions():
     assert rs.tack_name(a) == rs.tack_name(b) == \
         "R1=1_R3=10_T0=0.1_A=5_tack=10_xi=0_sigma=0_chord=2.h5"
     assert parse_run(rs.tack_name(a)) == a
+
+
+def test_shedding_model_names_its_own_run_folder():
+    n = dict(m=49, dt=0.01, delta=0.2, save_dt=0.1)
+    steady, tack = {"tf": None, "bump": 1e-3}, {"t_i": 5, "t_f": 500}
+    point = rs.numerics_tag(n, steady, tack)
+    assert rs.numerics_tag(dict(n, shedding="point"), steady, tack) == point
+    assert rs.numerics_tag(dict(n, shedding="segment"), steady, tack) == point + "_shedsegment"
 
 
 @pytest.mark.parametrize("spec,message", [

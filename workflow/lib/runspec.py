@@ -40,7 +40,8 @@ def numerics_tag(numerics, steady, tack):
     tf_steady = "default" if steady.get("tf") is None else fmt(steady["tf"])
     return (f"m{int(numerics['m'])}_dt{fmt(numerics['dt'])}_delta{fmt(numerics['delta'])}"
             f"_save{fmt(numerics['save_dt'])}_steadytf{tf_steady}_bump{fmt(steady['bump'])}"
-            f"_ti{fmt(tack['t_i'])}_tf{fmt(tack['t_f'])}")
+            f"_ti{fmt(tack['t_i'])}_tf{fmt(tack['t_f'])}"
+            + ("" if numerics.get("shedding", "point") == "point" else f"_shed{numerics['shedding']}"))
 
 
 def steady_spec(spec, R1):

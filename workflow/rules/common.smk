@@ -219,11 +219,19 @@ def get_movie_input(wildcards):
     return MOVIES[wildcards.movie]
 
 
-def steady_args(wildcards):
+def numerics_args():
     n = config["numerics"]
+    args = [f"--m {int(n['m'])}", f"--dt {rs.fmt(n['dt'])}", f"--delta {rs.fmt(n['delta'])}",
+            f"--save-dt {rs.fmt(n['save_dt'])}"]
+    # only when not the default, so that existing runs keep their recorded command
+    if n.get("shedding", "point") != "point":
+        args.append(f"--shedding {n['shedding']}")
+    return args
+
+
+def steady_args(wildcards):
     args = [f"--R1 {wildcards.R1}", f"--R3 {wildcards.R3}", f"--T0 {wildcards.T0}",
-            f"--A {wildcards.A}", f"--m {int(n['m'])}", f"--dt {rs.fmt(n['dt'])}",
-            f"--delta {rs.fmt(n['delta'])}", f"--save-dt {rs.fmt(n['save_dt'])}"]
+            f"--A {wildcards.A}"] + numerics_args()
     if config["steady"]["tf"] is not None:
         args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
     if float(wildcards.A) == 0.0 and config["steady"]["bump"] > 0:
@@ -232,13 +240,11 @@ def steady_args(wildcards):
 
 
 def tack_args(wildcards):
-    n, t = config["numerics"], config["tack"]
+    t = config["tack"]
     return " ".join([
         f"--R1 {wildcards.R1}", f"--tack-time {wildcards.tack_time}", f"--xi {wildcards.xi}",
         f"--sigma {wildcards.sigma}", f"--chord {wildcards.chord}",
-        f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}",
-        f"--m {int(n['m'])}", f"--dt {rs.fmt(n['dt'])}", f"--delta {rs.fmt(n['delta'])}",
-        f"--save-dt {rs.fmt(n['save_dt'])}"])
+        f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}"] + numerics_args())
 
 
 def resource(kind, name, default):

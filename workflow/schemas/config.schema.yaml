@@ -97,6 +97,7 @@ properties:
       dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: time step}
       delta: {type: number, exclusiveMinimum: 0, maximum: 2, description: blob radius of the free sheet}
       save_dt: {type: number, exclusiveMinimum: 0, maximum: 100, description: saving interval (a multiple of dt)}
+      shedding: {type: string, enum: [point, segment], default: point, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model> unless it is point"}
   steady:
     type: object
     additionalProperties: false
