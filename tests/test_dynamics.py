@@ -90,18 +90,6 @@ def test_wagner_segment_shedding_is_independent_of_dt_and_converges_in_m():
     assert 0 < errs[65, 0.01] < errs[49, 0.005] < errs[33, 0.01] < 0.01
 
 
-def test_segment_shedding_holds_kelvin_in_a_tack(steady_small):
-    from solver.kinematics import Tack
-    num = Numerics(m=17, dt=0.02, save_dt=0.2, shedding="segment")
-    Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
-    sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2, t_i=1.0), num, Z0)
-    sim.add_starting_vortex(1.0 + 1e4)
-    for _ in range(300):
-        sim.advance(num.dt)
-        assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
-    assert np.all(np.isfinite(sim.Z1))
-
-
 @pytest.fixture(scope="module")
 def steady_small():
     num = Numerics(m=17, dt=0.02, save_dt=0.2)
@@ -123,15 +111,17 @@ def test_steady_polish_is_a_steady_state(steady_small):
     assert 0.85 * lift < r.attrs["ramp_lift_end"] < lift
 
 
-def test_kelvin_holds_at_every_step_of_a_tack(steady_small):
+@pytest.mark.parametrize("shedding", ["point", "segment"])
+def test_kelvin_holds_at_every_step_of_a_tack(steady_small, shedding):
     from solver.kinematics import Tack
-    num = Numerics(m=17, dt=0.02, save_dt=0.2)
+    num = Numerics(m=17, dt=0.02, save_dt=0.2, shedding=shedding)
     Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
     sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2, t_i=1.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
     for _ in range(300):
         sim.advance(num.dt)
         assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
+    assert np.all(np.isfinite(sim.Z1))
 
 
 def test_tack_run_flips_sign_of_trailing_edge_and_records(steady_small):
