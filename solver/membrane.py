@@ -183,7 +183,8 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
                 for c in range(n):
                     acc += Jinv[r, c] * F[c]
                 du[r] = acc
-                step = max(step, abs(acc))
+                if not abs(acc) <= step:      # also propagates NaN, like np.max
+                    step = abs(acc)
             if step < tol * scale:
                 # converged: accept u, whose evaluation (work arrays) is current
                 return 0, total, njac, gnew, znew
