@@ -35,6 +35,16 @@ def matvec(D, x, out):
         out[i] = acc
 
 
+@jit
+def matvec_real(M, x, out):
+    """out = M @ x for a real matrix and a real vector, without allocation."""
+    for i in range(x.size):
+        acc = 0.0
+        for j in range(x.size):
+            acc += M[i, j] * x[j]
+        out[i] = acc
+
+
 def make_work(m):
     """Preallocated work arrays for `evaluate` (allocation stays out of the time step)."""
     c = lambda: np.zeros(m, dtype=np.complex128)  # noqa: E731
@@ -177,14 +187,11 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
                     finite = False
             if not finite:
                 break
+            matvec_real(Jinv, F, du)
             step = 0.0
             for r in range(n):
-                acc = 0.0
-                for c in range(n):
-                    acc += Jinv[r, c] * F[c]
-                du[r] = acc
-                if not abs(acc) <= step:      # also propagates NaN, like np.max
-                    step = abs(acc)
+                if not abs(du[r]) <= step:    # also propagates NaN, like np.max
+                    step = abs(du[r])
             if step < tol * scale:
                 # converged: accept u, whose evaluation (work arrays) is current
                 return 0, total, njac, gnew, znew
@@ -196,15 +203,14 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
                 Fold[k] = F[k]
             total += 1
             gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
-            # Broyden update of the inverse with s = -du, y = F - Fold:
+            # Broyden update of the inverse with s = -du, y = F - Fold (kept in Fold):
             # Jinv += (s - Jinv y) (s^T Jinv) / (s^T Jinv y)
+            for k in range(n):
+                Fold[k] = F[k] - Fold[k]
+            matvec_real(Jinv, Fold, Jy)
             sJy = 0.0
             for r in range(n):
-                acc = 0.0
-                for c in range(n):
-                    acc += Jinv[r, c] * (F[c] - Fold[c])
-                Jy[r] = acc
-                sJy -= du[r] * acc
+                sJy -= du[r] * Jy[r]
             if sJy != 0.0:
                 for c in range(n):
                     sJ[c] = 0.0

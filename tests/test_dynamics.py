@@ -63,11 +63,13 @@ def test_non_flipping_tack_is_converged_in_dt_at_the_default():
         runs[dt] = r.series
     t = runs[0.01]["t"]
 
+    def on_t(dt, key):
+        f = dg.y_mid(runs[dt]["y"]) if key == "y_mid" else runs[dt][key]
+        return np.interp(t, runs[dt]["t"], f)
+
     def diff(a, b, key):
-        fa = dg.y_mid(runs[a]["y"]) if key == "y_mid" else runs[a][key]
-        fb = dg.y_mid(runs[b]["y"]) if key == "y_mid" else runs[b][key]
-        fb = np.interp(t, runs[b]["t"], fb)
-        return np.max(np.abs(np.interp(t, runs[a]["t"], fa) - fb)) / np.max(np.abs(fb))
+        fb = on_t(b, key)
+        return np.max(np.abs(on_t(a, key) - fb)) / np.max(np.abs(fb))
 
     for key in ("y_mid", "lift"):
         fine = diff(0.005, 0.01, key)
