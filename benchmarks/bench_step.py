@@ -12,7 +12,8 @@ import time
 
 from solver.api import simulate_steady, simulate_tack
 from solver.kinematics import Tack
-from solver.stepper import Membrane, Numerics
+from solver.numerics import Numerics
+from solver.simulation import Simulation
 
 
 def steady_shape(m):
@@ -24,7 +25,7 @@ def per_step(m, t_run=30.0, dt=0.01):
     st = steady_shape(m)
     Z0 = st.series["x"][-1] + 1j * st.series["y"][-1]
     num = Numerics(m=m, dt=dt)
-    sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, t_i=5.0), num, Z0)
+    sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, t_i=5.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
     sim.advance(dt)  # compile / warm
     rows = []

@@ -15,7 +15,7 @@ import numpy as np
 
 from solver import diagnostics as dg
 from solver.api import simulate_steady, simulate_tack
-from solver.stepper import Numerics
+from solver.numerics import Numerics
 
 STEADY_CASES = [(10.0, 0.1, 5.0), (100.0, 1.0, 10.0), (10.0, 0.01, 20.0)]
 # (R1, tack_time, xi), (R3, T0, A): a marginal snap-through (flips at t ~ 35-45) and a

@@ -19,7 +19,7 @@ import numpy as np
 
 from solver import diagnostics as dg
 from solver.api import simulate_steady, simulate_tack
-from solver.stepper import SHEDDING, Numerics
+from solver.numerics import SHEDDING, Numerics
 
 CASE = dict(R3=10.0, T0=1.0, A=10.0)
 TACK = dict(R1=1.0, tack_time=10.0, xi=0.0)

@@ -8,7 +8,9 @@ from dataclasses import replace
 import numpy as np
 
 from solver import chebyshev as ch
-from solver.stepper import Membrane, Numerics, run, stack
+from solver.numerics import Numerics
+from solver.runner import run, stack
+from solver.simulation import Simulation
 
 WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
 
@@ -16,7 +18,7 @@ WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
 def phi(num, A_deg=2.0, t_end=20.0):
     A = np.deg2rad(A_deg)
     Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * A)
-    sim = Membrane(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
+    sim = Simulation(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
     frames, _, _ = run(sim, t_end, num.save_dt, progress=False)
     S = stack(frames)
     return S["t"], S["lift"] / (2 * np.pi * np.sin(A))

@@ -10,8 +10,12 @@ import numpy as np
 from . import chebyshev as ch
 from .io import SERIES_1D, SERIES_2D, Result
 from .kinematics import Ramp, Tack
-from .stepper import (STARTING_VORTEX_DISTANCE, Membrane, Numerics, no_free_sheet, numerics_attrs, run,
-                      stack, steady_solve)
+from .forces import forces
+from .membrane import Phys, evaluate, make_work, no_free_sheet, operators, rest_history
+from .numerics import Numerics, numerics_attrs
+from .runner import run, stack
+from .simulation import STARTING_VORTEX_DISTANCE, Simulation
+from .steady import steady_solve
 
 T_RAMP_DEFAULT = 40.0
 
@@ -47,7 +51,7 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
     m = num.m
     a = ch.nodes(m)
     Z0 = a.astype(np.complex128) + 1j * bump * (1.0 - a * a)
-    sim = Membrane(R1, R3, T0, kin, num, Z0)
+    sim = Simulation(R1, R3, T0, kin, num, Z0)
     meta = dict(kind="steady", R1=R1, R3=R3, T0=T0, A=A, bump=bump, **numerics_attrs(num))
     frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="steady",
                                  checkpoint=checkpoint, checkpoint_every=checkpoint_every,
@@ -81,7 +85,7 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
         if best is not None:
             converged = True
             shift = float(np.max(np.abs(best - Zr)))
-            polished = Membrane(R1, R3, T0, kin, num, best, t0=sim.t)
+            polished = Simulation(R1, R3, T0, kin, num, best, t0=sim.t)
             f = polished.frame()
             f["wall_time"] = frames[-1]["wall_time"]
             f["n_wake"] = frames[-1]["n_wake"]
@@ -125,7 +129,7 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, 
     Z0 = initial_state(steady)
     if Z0.size != num.m:
         Z0 = _resample(Z0, num.m)
-    sim = Membrane(R1, R3, T0, kin, num, Z0)
+    sim = Simulation(R1, R3, T0, kin, num, Z0)
     sim.add_starting_vortex(1.0 + STARTING_VORTEX_DISTANCE)
     meta = dict(kind="tack", R1=R1, R3=R3, T0=T0, A=A, tack_time=tack_time, xi=xi,
                 sigma=sigma, chord=chord, t_i=t_i, Z0=[Z0.real.tolist(), Z0.imag.tolist()],
@@ -159,10 +163,6 @@ def flow_on_shape(Z, numerics=None):
     Returns a dict with lift, drag, lift_noLES, drag_noLES, gamma_bound, q and p.
     Used for the flat-plate and circular-arc validations (DESIGN sec. 4).
     """
-    from .forces import forces
-    from .membrane import evaluate, make_work
-    from .stepper import operators
-
     Z = np.asarray(Z, dtype=np.complex128)
     m = Z.size
     num = numerics or Numerics(m=m)
@@ -170,10 +170,8 @@ def flow_on_shape(Z, numerics=None):
     work = make_work(m)
     u = np.concatenate([Z[1:-1].real, Z[1:-1].imag])
     F = np.empty(u.size)
-    zc = np.zeros(m, dtype=np.complex128)
-    hist = (0.0, 0.0, 0.0, zc, zc, zc, zc, np.zeros(m), np.zeros(m))
     wake = no_free_sheet(num.delta ** 2)
-    evaluate(u, Z[-1], ops, hist, wake, (0.0, 0.0, 0.0), False, work, F)
-    Ft, F0 = forces(work[19], work[5], work[4], work[3], ops[5], work[13])
+    evaluate(u, Z[-1], ops, rest_history(Z), wake, Phys(0.0, 0.0, 0.0), False, work, F)
+    Ft, F0 = forces(work.ps, work.nhat, work.shat, work.sa, ops.wcheb, work.q)
     return dict(lift=Ft.imag, drag=Ft.real, lift_noLES=F0.imag, drag_noLES=F0.real,
-                gamma_bound=float(ops[5] @ work[13]), q=work[13].copy(), p=work[18].copy())
+                gamma_bound=float(ops.wcheb @ work.q), q=work.q.copy(), p=work.p.copy())

@@ -1,7 +1,8 @@
-"""Checkpoint / restart of a run (issue 7).
+"""Checkpoint / restart of a run.
 
-A checkpoint holds the complete state of a `stepper.Membrane` (membrane history for BDF2,
-free sheet with its AB2 velocities, quasi-Newton inverse Jacobian, counters), the frames
+A checkpoint holds the evolving state of a `simulation.Simulation`, as the class declares
+it (`STATE_ARRAYS`, `STATE_SCALARS`: membrane history for BDF2, free sheet with its AB2
+velocities, quasi-Newton inverse Jacobian, counters), the frames
 saved so far and the step counter, in one .npz file written atomically (temporary name,
 then rename). Resuming from it continues the same sequence of floating-point operations,
 so a run killed at any moment and restarted ends bitwise identical to an uninterrupted one.
@@ -13,30 +14,16 @@ from pathlib import Path
 
 import numpy as np
 
-STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
-                "d2w", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
-STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps",
-                 "dipole_lost")
+from .simulation import Simulation
 
-
-def get_state(sim):
-    d = {k: np.asarray(getattr(sim, k)).copy() for k in STATE_ARRAYS}
-    d.update({k: getattr(sim, k) for k in STATE_SCALARS})
-    return d
-
-
-def set_state(sim, d):
-    for k in STATE_ARRAYS:
-        setattr(sim, k, np.array(d[k]))
-    for k in STATE_SCALARS:
-        v = d[k]
-        setattr(sim, k, None if v is None else v)
+STATE_ARRAYS = Simulation.STATE_ARRAYS
+STATE_SCALARS = Simulation.STATE_SCALARS
 
 
 def save(path, sim, frames, n, meta):
     """Write the checkpoint atomically."""
     path = Path(path)
-    state = get_state(sim)
+    state = sim.get_state()
     arrays = {f"s_{k}": state[k] for k in STATE_ARRAYS}
     scalars = {k: (None if state[k] is None else (state[k].item() if hasattr(state[k], "item")
                                                    else state[k])) for k in STATE_SCALARS}

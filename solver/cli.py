@@ -13,7 +13,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .stepper import SHEDDING, Numerics
+from .numerics import SHEDDING, Numerics
 
 DEFAULTS = Numerics()
 

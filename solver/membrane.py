@@ -6,19 +6,21 @@ shed circulation, computes [p] and returns the residual of
     R1 d_tt zeta - d_alpha(T shat) + [p] ds/dalpha nhat = 0,   T = T0 + R3 (ds/dalpha - 1)
 at the interior nodes. Time derivatives are variable-step BDF2:
     d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}.
-Argument bundles (numba tuples):
-    ops  = (alpha, sq, D, P, G, wcheb, top, inv_da)    inv_da[i, j] = 1/(alpha_i - alpha_j), 0 on the diagonal
-    hist = (a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2)       time history of zeta, d_t zeta, Gamma(alpha)
-    wake = (zw, gw, d2w, nw, d2new, place, dt, segment)   free sheet at t^{n+1} (d2: squared blob radii);
-                                                          segment: newest vorticity as a segment (docs/method.md)
-    phys = (R1, R3, T0)
-    work = (Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs)
-The free-sheet velocity at the nodes, W = work[9], is an input: the stepper evaluates it
+Argument bundles are namedtuples (numba compiles them like tuples, Python reads fields by name):
+    Ops        operators of the node grid, from `operators(m)`
+    History    BDF2 coefficients and the time history of zeta, d_t zeta and Gamma(alpha)
+    FreeSheet  free sheet at t^{n+1} (d2w: squared blob radii) and the shedding model
+    Phys       membrane parameters (R1, R3, T0)
+    Work       preallocated arrays that `evaluate` fills, from `make_work(m)`
+The free-sheet velocity at the nodes, `Work.W`, is an input: the time step evaluates it
 once per step at the predicted node positions (the free sheet is explicit anyway; the
 difference from evaluating it at the converged positions is O(h^3) per step).
 """
+from collections import namedtuple
+
 import numpy as np
 
+from . import chebyshev as ch
 from ._jit import jit
 from .bound_sheet import assemble, mean_tangential_velocity, remainder_matrix
 from .forces import pressure_jump
@@ -45,14 +47,65 @@ def matvec_real(M, x, out):
         out[i] = acc
 
 
+Ops = namedtuple("Ops", "alpha sq D P G wcheb top inv_da")
+Ops.__doc__ = """Node grid alpha_j, sqrt(1 - alpha^2) (0 at the ends), differentiation matrix D,
+principal-value matrix P, circulation matrix G (Gamma(alpha_i) = G q), Gauss-Chebyshev-Lobatto
+weights, top-mode row, and inv_da[i, j] = 1/(alpha_i - alpha_j) (0 on the diagonal)."""
+
+History = namedtuple("History", "a0 a1 a2 Z1 Z2 V1 V2 Gam1 Gam2")
+History.__doc__ = """d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}, with zeta (Z), d_t zeta (V)
+and Gamma(alpha) (Gam) at steps n (1) and n-1 (2)."""
+
+FreeSheet = namedtuple("FreeSheet", "zw gw d2w nw d2new place dt segment")
+FreeSheet.__doc__ = """First nw elements of the free sheet (positions, circulations, squared blob
+radii), the squared radius and placement of the element shed this step (point model), the
+step dt, and segment = True for the segment model of the newest vorticity (docs/method.md)."""
+
+Phys = namedtuple("Phys", "R1 R3 T0")
+
+Work = namedtuple("Work", "Z Za Zaa sa shat nhat Zt Ztt R W Kn A b q mu tau Gam Gt p ps Ts dTs")
+Work.__doc__ = """Arrays filled by `evaluate`: geometry (Z, d_alpha Z, d_alpha^2 Z, stretch sa,
+tangent shat, normal nhat), velocity and acceleration (Zt, Ztt), remainder matrix R, free-sheet
+velocity W (input), kernel of the newest element Kn, flow system A x = b, bound sheet q,
+mean tangential velocity mu, tangential membrane velocity tau, Gamma(alpha) and its rate,
+[p] and [p] sqrt(1 - alpha^2), tension vector T shat and its derivative."""
+
+
+def operators(m):
+    """The `Ops` of the m-node Chebyshev-Lobatto grid."""
+    a = ch.nodes(m)
+    sq = np.sqrt(np.clip(1.0 - a * a, 0.0, None))
+    sq[0] = sq[-1] = 0.0
+    da = a[:, None] - a[None, :]
+    np.fill_diagonal(da, 1.0)
+    inv_da = 1.0 / da
+    np.fill_diagonal(inv_da, 0.0)
+    return Ops(a, sq, ch.diff_matrix(m), ch.pv_matrix(m), ch.circulation_matrix(m),
+               ch.weights_cheb(m), ch.top_mode_row(m), inv_da)
+
+
 def make_work(m):
-    """Preallocated work arrays for `evaluate` (allocation stays out of the time step)."""
+    """Preallocated `Work` for `evaluate` (allocation stays out of the time step)."""
     c = lambda: np.zeros(m, dtype=np.complex128)  # noqa: E731
     r = lambda: np.zeros(m)  # noqa: E731
-    return (c(), c(), c(), r(), c(), c(), c(), c(),
-            np.zeros((m, m), dtype=np.complex128), c(), c(),
-            np.zeros((m + 1, m + 1)), np.zeros(m + 1),
-            r(), r(), r(), r(), r(), r(), r(), c(), c())
+    return Work(c(), c(), c(), r(), c(), c(), c(), c(),
+                np.zeros((m, m), dtype=np.complex128), c(), c(),
+                np.zeros((m + 1, m + 1)), np.zeros(m + 1),
+                r(), r(), r(), r(), r(), r(), r(), c(), c())
+
+
+def no_free_sheet(d2new=1.0):
+    """`FreeSheet` with no elements (steady and flow-only solves)."""
+    return FreeSheet(np.zeros(1, dtype=np.complex128), np.zeros(1), np.zeros(1), 0, d2new, 0.0,
+                     1.0, False)
+
+
+def rest_history(Z):
+    """`History` of a membrane at rest in shape Z (no time derivatives)."""
+    m = Z.size
+    Z = np.asarray(Z, dtype=np.complex128)
+    zc = np.zeros(m, dtype=np.complex128)
+    return History(0.0, 0.0, 0.0, Z, Z, zc, zc, np.zeros(m), np.zeros(m))
 
 
 @jit

@@ -20,7 +20,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from solver import __version__, cli, stepper
+from solver import __version__, cli, simulation
 from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
@@ -417,7 +417,7 @@ def test_physics_failure_is_a_result(tmp_path):
 
 
 def _failing_step(t_fail, exc):
-    real = stepper.Membrane.step
+    real = simulation.Simulation.step
 
     def step(self, h):
         if self.t + h > t_fail:
@@ -430,7 +430,7 @@ def _failing_step(t_fail, exc):
 def test_newton_failure_ends_run_failed(inputs, tmp_path, monkeypatch, kind):
     """Every retry of a step failing (as Newton divergence does) ends the run 'failed'."""
     t_fail = 1.0 if kind == "steady" else 6.0
-    monkeypatch.setattr(stepper.Membrane, "step", _failing_step(t_fail, stepper.PhysicsFailure))
+    monkeypatch.setattr(simulation.Simulation, "step", _failing_step(t_fail, simulation.PhysicsFailure))
     out = tmp_path / "f.h5"
     base = STEADY if kind == "steady" else TACK
     with np.errstate(all="ignore"):
@@ -444,7 +444,7 @@ def test_newton_failure_ends_run_failed(inputs, tmp_path, monkeypatch, kind):
 
 
 def test_bug_raises_and_writes_nothing(inputs, tmp_path, monkeypatch):
-    monkeypatch.setattr(stepper.Membrane, "step", _failing_step(1.0, ZeroDivisionError))
+    monkeypatch.setattr(simulation.Simulation, "step", _failing_step(1.0, ZeroDivisionError))
     out = tmp_path / "f.h5"
     with pytest.raises(ZeroDivisionError), np.errstate(all="ignore"):
         run_cli(_argv(STEADY, {"--no-checkpoint": True}, inputs, out))
@@ -455,10 +455,10 @@ def test_bug_exits_nonzero_real_command_line(tmp_path):
     out = tmp_path / "f.h5"
     code = (
         "import sys\n"
-        "from solver import stepper\n"
+        "from solver import simulation\n"
         "def boom(self, h):\n"
         "    raise KeyError('a bug')\n"
-        "stepper.Membrane.step = boom\n"
+        "simulation.Simulation.step = boom\n"
         "from solver.cli import main\n"
         f"sys.exit(main({STEADY + ['--no-checkpoint', '-o', str(out)]!r}))\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO,

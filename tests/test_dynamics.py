@@ -6,7 +6,10 @@ from solver import chebyshev as ch
 from solver import diagnostics as dg
 from solver.api import simulate_steady, simulate_tack
 from solver.kinematics import Ramp
-from solver.stepper import Membrane, Numerics, run, stack, steady_solve
+from solver.numerics import Numerics
+from solver.runner import run, stack
+from solver.simulation import Simulation
+from solver.steady import steady_solve
 
 # Wagner's function (t in half-chords), exact values from Theodorsen's function (DESIGN sec. 4)
 WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
@@ -16,7 +19,7 @@ def wagner_lift(numerics, A_deg=2.0, t_end=20.0):
     m = numerics.m
     A = np.deg2rad(A_deg)
     Zp = -1.0 + (ch.nodes(m) + 1.0) * np.exp(-1j * A)
-    sim = Membrane(0.0, 1.0, 1.0, None, numerics, Zp.copy(), shape=lambda t: Zp)
+    sim = Simulation(0.0, 1.0, 1.0, None, numerics, Zp.copy(), shape=lambda t: Zp)
     frames, status, _ = run(sim, t_end, numerics.save_dt, progress=False)
     assert status == "completed"
     S = stack(frames)
@@ -118,7 +121,7 @@ def test_kelvin_holds_at_every_step_of_a_tack(steady_small, shedding):
     from solver.kinematics import Tack
     num = Numerics(m=17, dt=0.02, save_dt=0.2, shedding=shedding)
     Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
-    sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2, t_i=1.0), num, Z0)
+    sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2, t_i=1.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
     for _ in range(300):
         sim.advance(num.dt)
@@ -142,7 +145,7 @@ def test_static_divergence_at_zero_angle(T0, grows):
     m = 17
     a = ch.nodes(m)
     num = Numerics(m=m, dt=0.02, save_dt=1.0)
-    sim = Membrane(0.1, 10.0, T0, Ramp(0.0), num, a + 1e-3j * (1 - a * a))
+    sim = Simulation(0.1, 10.0, T0, Ramp(0.0), num, a + 1e-3j * (1 - a * a))
     frames, status, _ = run(sim, 100.0, 1.0, progress=False)
     ymax = np.abs(stack(frames)["y"]).max(axis=1)
     if grows:
@@ -182,7 +185,7 @@ def test_long_steady_run_drag_decays():
     m = 33
     a = ch.nodes(m)
     num = Numerics(m=m, dt=0.02, save_dt=1.0)
-    sim = Membrane(0.1, 10.0, 1.0, Ramp(5.0), num, a.astype(complex))
+    sim = Simulation(0.1, 10.0, 1.0, Ramp(5.0), num, a.astype(complex))
     frames, status, _ = run(sim, 200.0, 1.0, progress=False)
     assert status == "completed"
     f = frames[-1]
@@ -194,10 +197,10 @@ def test_long_steady_run_drag_decays():
 
 def test_singular_system_is_a_physics_failure_not_a_crash(steady_small):
     from solver.kinematics import Tack
-    from solver.stepper import PhysicsFailure
+    from solver.simulation import PhysicsFailure
     num = Numerics(m=17, dt=0.02, save_dt=0.2)
     Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
-    sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0), num, Z0)
+    sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
     sim.advance(num.dt)
     t = sim.t

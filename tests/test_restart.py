@@ -13,7 +13,9 @@ from solver import checkpoint as ckpt
 from solver.api import simulate_steady
 from solver.io import write_result
 from solver.kinematics import Tack
-from solver.stepper import Membrane, Numerics, run
+from solver.numerics import Numerics
+from solver.runner import run
+from solver.simulation import Simulation
 
 NUM = dict(m=13, dt=0.05, save_dt=0.1)
 
@@ -46,7 +48,7 @@ def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
     num = Numerics(**NUM)
 
     def fresh():
-        sim = Membrane(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2), num, Z0)
+        sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2), num, Z0)
         sim.add_starting_vortex(1.0 + 1e4)
         sim.set_grid(0.0, num.dt, 400)
         return sim
@@ -59,13 +61,26 @@ def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
     meta, n, state, frames = ckpt.load(path)
     assert meta == {"x": 1} and n == 120 and len(frames) == 1
     b = fresh()
-    ckpt.set_state(b, state)
+    b.set_state(state)
     for _ in range(80):
         a.advance(num.dt)
         b.advance(num.dt)
     assert np.array_equal(a.Z1, b.Z1)
     assert a.frame()["lift"] == b.frame()["lift"]
     assert a.nw == b.nw and np.array_equal(a.gw[:a.nw], b.gw[:b.nw])
+
+
+def test_every_attribute_is_declared_state_or_rebuilt(steady_file):
+    """A new attribute must be declared: checkpointed (STATE_*) or rebuilt by the constructor."""
+    from solver.io import load
+    st = load(steady_file)
+    num = Numerics(**NUM)
+    a = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0), num, st.series["x"][-1] + 1j * st.series["y"][-1])
+    a.add_starting_vortex(1.0 + 1e4)
+    run(a, 1.0, num.save_dt, progress=False)
+    declared = Simulation.STATE_ARRAYS + Simulation.STATE_SCALARS + Simulation.REBUILT
+    assert len(set(declared)) == len(declared)
+    assert set(vars(a)) == set(declared)
 
 
 def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path):

@@ -1,0 +1,52 @@
+"""Numerical settings of a run: resolution, tolerances, shedding model.
+
+The defaults are those chosen by the convergence study (docs/convergence.md).
+"""
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+SHEDDING = ("point", "segment")
+
+
+@dataclass
+class Numerics:
+    """Resolution and solver settings (chosen by the convergence study, docs/convergence.md)."""
+    m: int = 49                 # Chebyshev-Lobatto nodes
+    dt: float = 0.01            # time step
+    delta: float = 0.2          # blob radius of the free sheet (far from the TE)
+    taper: float = 2.0          # blob radius tapers to delta0 within ~taper of the TE (0: none)
+    delta0_ratio: float = 0.5   # blob radius at the trailing edge, in units of dt
+    save_dt: float = 0.1        # saving interval
+    newton_tol: float = 1e-10   # relative step tolerance of the Newton solve
+    newton_maxit: int = 12
+    place: float = 0.0          # new element at z_TE + place*dt*shat_TE
+    wake_dmin: float = 1.0      # no coarsening within this distance of the TE
+    wake_eps: float = 0.05      # merge neighbours closer than wake_eps * distance to TE
+    max_halvings: int = 3
+    shedding: str = "point"     # newest vorticity: "point" (blob at the TE) or "segment"
+
+    def validate(self):
+        if int(self.m) != self.m or self.m < 9:
+            raise ValueError(f"m must be an integer >= 9, got {self.m}")
+        for name in ("dt", "delta", "save_dt", "newton_tol", "wake_eps"):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v <= 0:
+                raise ValueError(f"{name} must be > 0, got {v}")
+        if self.shedding not in SHEDDING:
+            raise ValueError(f"shedding must be one of {', '.join(SHEDDING)}, got {self.shedding!r}")
+        if self.save_dt < self.dt * (1 - 1e-12):
+            raise ValueError(f"save_dt ({self.save_dt}) must be >= dt ({self.dt})")
+        n = self.save_dt / self.dt
+        if abs(n - round(n)) > 1e-9 * n:
+            raise ValueError(f"save_dt ({self.save_dt}) must be a multiple of dt ({self.dt})")
+        return self
+
+    @property
+    def delta0(self):
+        return self.delta0_ratio * self.dt
+
+
+def numerics_attrs(num):
+    """The settings as a flat dict (HDF5 attributes, checkpoint metadata)."""
+    return dict(asdict(num))

@@ -1,0 +1,286 @@
+"""The state of one simulation and its time step.
+
+One step t -> t + h:
+  1. advect the free sheet to t + h (Adams-Bashforth 2 on the Birkhoff-Rott velocities),
+  2. impose the trailing-edge position from the kinematics (eqs. (11)-(12), eq:ends),
+  3. solve the membrane + bound-sheet equations at t + h by chord-Newton (membrane.newton),
+     implicit BDF2, shedding one new element whose circulation is fixed by Kelvin's theorem,
+  4. append it, update velocities, coarsen the far wake (wake.coarsen).
+A step that fails (after a fresh Jacobian) is retried as two half steps, down to h/8
+(`Simulation.advance`); the run loop (solver.runner) ends a run that still cannot go on.
+"""
+import numpy as np
+
+from .bound_sheet import sheet_velocity_at
+from .forces import forces
+from .membrane import FreeSheet, History, Phys, evaluate, make_work, newton, operators, rest_history
+from .wake import blob_radii, coarsen, wake_self_velocity, wake_velocity_at
+
+#: The tack's starting vortex sits this far downstream (in half-chords).
+STARTING_VORTEX_DISTANCE = 1.0e4
+
+
+class PhysicsFailure(Exception):
+    """The solve cannot proceed (Newton divergence, non-finite values, runaway stretch)."""
+
+
+def bdf2_coefficients(h, h_prev):
+    """d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}; BDF1 when there is no history."""
+    if h_prev is None:
+        return 1.0 / h, -1.0 / h, 0.0
+    w = h / h_prev
+    return (1 + 2 * w) / ((1 + w) * h), -(1 + w) / h, w * w / ((1 + w) * h)
+
+
+class Simulation:
+    """Membrane history for BDF2, bound sheet, free sheet with its AB2 velocities, and the
+    quasi-Newton inverse Jacobian: everything one step needs.
+
+    The attributes fall into three declared groups. `STATE_ARRAYS` and `STATE_SCALARS`
+    are the evolving state: a checkpoint stores exactly these, so a resumed run repeats
+    the same floating-point operations. `REBUILT` are fixed by the constructor's
+    arguments. Every attribute belongs to one group (the restart tests check this).
+    """
+
+    STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
+                    "d2w", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
+    STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps",
+                     "dipole_lost")
+    REBUILT = ("R1", "R3", "T0", "shape", "kin", "num", "m", "ops", "alpha", "work", "_grid")
+
+    def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None, shape=None):
+        self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
+        self.shape = shape  # optional callable t -> zeta(alpha_j, t): prescribed body, flow only
+        self.kin = kinematics
+        self.num = numerics
+        m = numerics.m
+        self.m = m
+        self.ops = operators(m)
+        self.alpha = self.ops.alpha
+        self.work = make_work(m)
+        self._grid = None
+        self.t = float(t0)
+        self.h_prev = None
+        self.Z1 = np.asarray(Z0, dtype=np.complex128).copy()
+        self.Z2 = self.Z1.copy()
+        self.V1 = np.zeros(m, dtype=np.complex128)
+        self.V2 = self.V1.copy()
+        cap = 4096
+        self.zw = np.zeros(cap, dtype=np.complex128)
+        self.gw = np.zeros(cap)
+        self.uw = np.zeros(cap, dtype=np.complex128)
+        self.uw_prev = np.zeros(cap, dtype=np.complex128)
+        self.d2w = np.zeros(cap)
+        self.nw = 0
+        if wake is not None:
+            zw, gw = wake
+            self.nw = len(gw)
+            self.zw[:self.nw] = zw
+            self.gw[:self.nw] = gw
+            self.uw[:self.nw] = 1.0
+            self.uw_prev[:self.nw] = 1.0
+        self.Jinv = np.zeros((2 * (m - 2), 2 * (m - 2)))
+        self.have_jac = False
+        self.jac_h = None
+        self.n_jac = 0
+        self.n_iter = 0
+        self.n_steps = 0
+        self.dipole_lost = 0.0      # first moment changed by opposite-sign merges (wake.coarsen)
+        # bound-sheet state of the initial shape (steady flow solve: membrane at rest)
+        u = self._unknowns(self.Z1)
+        F = np.empty(u.size)
+        evaluate(u, self.Z1[-1], self.ops, rest_history(self.Z1), self._free_sheet(1.0),
+                 self._phys(), False, self.work, F)
+        self.Gam1 = self.work.Gam.copy()
+        self.Gam2 = self.Gam1.copy()
+        self.q = self.work.q.copy()
+        self._accept_work()
+        self._velocities_of_wake()
+
+    # ---- checkpoint state ----------------------------------------------------------
+    def get_state(self):
+        """Copy of the evolving state (`STATE_ARRAYS` and `STATE_SCALARS`)."""
+        d = {k: np.asarray(getattr(self, k)).copy() for k in self.STATE_ARRAYS}
+        d.update({k: getattr(self, k) for k in self.STATE_SCALARS})
+        return d
+
+    def set_state(self, d):
+        for k in self.STATE_ARRAYS:
+            setattr(self, k, np.array(d[k]))
+        for k in self.STATE_SCALARS:
+            setattr(self, k, d[k])
+
+    def _accept_work(self):
+        """Copy what frame() needs from the work arrays of the accepted solve."""
+        w = self.work
+        self.acc_sa, self.acc_shat, self.acc_nhat = w.sa.copy(), w.shat.copy(), w.nhat.copy()
+        self.acc_p, self.acc_ps = w.p.copy(), w.ps.copy()
+
+    def add_starting_vortex(self, z):
+        """One far element carrying -Gamma_b, so that total circulation is zero (Kelvin)."""
+        self._ensure_capacity()
+        self.zw[self.nw] = z
+        self.gw[self.nw] = -self.gamma_bound
+        self.nw += 1
+        self._velocities_of_wake()
+        self.uw_prev[:self.nw] = self.uw[:self.nw]
+
+    # ---- small helpers -------------------------------------------------------------
+    def _unknowns(self, Z):
+        return np.concatenate([Z[1:-1].real, Z[1:-1].imag])
+
+    def _phys(self):
+        return Phys(self.R1, self.R3, self.T0)
+
+    def set_grid(self, t0, dt, n):
+        """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n."""
+        if self.shape is None:
+            tg = t0 + dt * np.arange(n + 1)
+            self._grid = (t0, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
+
+    def _te(self, t):
+        if self.shape is not None:
+            return complex(self.shape(t)[-1])
+        g = self._grid
+        if g is not None:
+            k = (t - g[0]) / g[1]
+            kr = int(round(k))
+            if abs(k - kr) < 1e-7 and 0 <= kr < g[2].size:
+                return complex(g[2][kr])
+        return complex(self.kin.te_position(t))
+
+    def _radii(self, zte):
+        n = self.num
+        blob_radii(self.zw, self.nw, zte, n.delta, n.taper, n.delta0, self.d2w)
+
+    def _free_sheet(self, h):
+        n = self.num
+        d2new = n.delta0 ** 2 + (n.delta ** 2 if n.taper <= 0 else
+                                 n.delta ** 2 * (1 - np.exp(-(n.place * h / n.taper) ** 2)))
+        return FreeSheet(self.zw, self.gw, self.d2w, self.nw, d2new, n.place, h,
+                         n.shedding == "segment")
+
+    def _ensure_capacity(self):
+        if self.nw + 2 > self.zw.size:
+            for name in ("zw", "gw", "uw", "uw_prev", "d2w"):
+                old = getattr(self, name)
+                new = np.zeros(2 * old.size, dtype=old.dtype)
+                new[:old.size] = old
+                setattr(self, name, new)
+
+    def _velocities_of_wake(self):
+        """Physical velocities u + i v of the free-sheet elements at the current time."""
+        nw = self.nw
+        if nw == 0:
+            return
+        zs = self.zw[:nw]
+        vb = np.empty(nw, dtype=np.complex128)
+        vw = np.empty(nw, dtype=np.complex128)
+        self._radii(self.Z1[-1])
+        sheet_velocity_at(zs, self.Z1, self.ops.wcheb, self.q, self.d2w, vb)
+        wake_self_velocity(self.zw, self.gw, nw, self.d2w, vw)
+        self.uw[:nw] = np.conj(1.0 + vb + vw)
+
+    @property
+    def gamma_bound(self):
+        return float(self.ops.wcheb @ self.q)
+
+    @property
+    def wake_circulation(self):
+        return float(self.gw[:self.nw].sum())
+
+    def _predict(self, h):
+        """Second-order extrapolation of zeta to t + h (Newton's initial guess)."""
+        if self.h_prev is None:
+            return self.Z1 + h * self.V1
+        acc = (self.V1 - self.V2) / self.h_prev
+        return self.Z1 + h * self.V1 + 0.5 * h * h * acc
+
+    # ---- stepping ----------------------------------------------------------------
+    def step(self, h):
+        """One BDF2 step of size h. Raises PhysicsFailure (state unchanged) if it fails."""
+        m, nw = self.m, self.nw
+        work = self.work
+        zw_save = self.zw[:nw].copy()
+        w = 1.0 if self.h_prev is None else h / self.h_prev
+        self.zw[:nw] += h * ((1 + 0.5 * w) * self.uw[:nw] - 0.5 * w * self.uw_prev[:nw])
+        t1 = self.t + h
+        zte = self._te(t1)
+        self._radii(zte)
+        a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
+        hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, self.Gam1, self.Gam2)
+        if self.shape is not None:
+            Zp = np.asarray(self.shape(t1), dtype=np.complex128)
+            wake_velocity_at(Zp, self.zw, self.gw, nw, self.d2w, work.W)
+            F = np.empty(2 * (m - 2))
+            try:
+                gnew, znew = evaluate(self._unknowns(Zp), zte, self.ops, hist,
+                                      self._free_sheet(h), self._phys(), True, work, F)
+                status = 0 if np.all(np.isfinite(F)) else 2
+            except np.linalg.LinAlgError:
+                status, gnew, znew = 2, 0.0, 0j
+            its, nj = 0, 0
+        else:
+            Zpred = self._predict(h)
+            Zpred[-1] = zte
+            wake_velocity_at(Zpred, self.zw, self.gw, nw, self.d2w, work.W)
+            u = self._unknowns(Zpred)
+            if self.jac_h != a0:
+                self.have_jac = False
+            try:
+                status, its, nj, gnew, znew = newton(
+                    u, zte, self.ops, hist, self._free_sheet(h), self._phys(), True, work,
+                    self.Jinv, self.have_jac, self.num.newton_tol, self.num.newton_maxit)
+            except np.linalg.LinAlgError:      # singular or non-finite Jacobian / flow matrix
+                status, its, nj, gnew, znew = 2, 0, 1, 0.0, 0j
+        self.n_iter += its
+        self.n_jac += nj
+        if nj:
+            self.jac_h = a0
+        sa = work.sa
+        if status != 0 or not np.all(np.isfinite(sa)) or sa.max() > 20.0:
+            self.zw[:nw] = zw_save
+            self.have_jac = False
+            reason = {1: "Newton did not converge", 2: "singular or non-finite linear system"}.get(
+                status, "runaway stretch or non-finite state")
+            raise PhysicsFailure(f"{reason} at t = {t1:.6g} (h = {h:.3g})")
+        self.have_jac = True
+        self.Z2, self.Z1 = self.Z1, work.Z.copy()
+        self.V2, self.V1 = self.V1, work.Zt.copy()
+        self.Gam2, self.Gam1 = self.Gam1, work.Gam.copy()
+        self.q = work.q.copy()
+        self._accept_work()
+        self._ensure_capacity()
+        self.zw[nw] = znew
+        self.gw[nw] = gnew
+        self.nw = nw + 1
+        self.uw_prev[:self.nw] = self.uw[:self.nw]
+        self._velocities_of_wake()
+        self.uw_prev[nw] = self.uw[nw]     # new element: AB2 starts as Euler
+        self.t = t1
+        self.h_prev = h
+        self.n_steps += 1
+        self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.nw,
+                                   zte, self.num.wake_dmin, self.num.wake_eps)
+        self.dipole_lost += lost
+
+    def advance(self, H, depth=0):
+        """Advance by H, splitting into halves on failure (at most max_halvings deep)."""
+        try:
+            self.step(H)
+        except PhysicsFailure:
+            if depth >= self.num.max_halvings:
+                raise
+            self.advance(0.5 * H, depth + 1)
+            self.advance(0.5 * H, depth + 1)
+
+    def frame(self):
+        """Diagnostics of the current state (one saved row)."""
+        sa, shat, nhat, p, ps = self.acc_sa, self.acc_shat, self.acc_nhat, self.acc_p, self.acc_ps
+        F, F0 = forces(ps, nhat, shat, sa, self.ops.wcheb, self.q)
+        zte = self.Z1[-1]
+        return dict(t=self.t, x=self.Z1.real.copy(), y=self.Z1.imag.copy(), p=p.copy(),
+                    gamma=self.q.copy(), lift=F.imag, drag=F.real, lift_noLES=F0.imag,
+                    drag_noLES=F0.real, theta=float(np.angle(zte + 1.0)),
+                    chord=float(abs(zte + 1.0)), gamma_bound=self.gamma_bound,
+                    n_wake=self.nw)
