@@ -10,10 +10,14 @@ results_dir: results
 # convergence study of docs/method.md.
 numerics:
   m: 49          # Chebyshev-Lobatto nodes (docs/convergence.md)
-  dt: 0.01       # time step
+  fixed_step: false  # error-controlled steps (docs/convergence.md); true: constant steps dt
+  rtol: 1.0e-4   # local-error tolerance of the adaptive step, relative ...
+  atol: 1.0e-5   # ... and absolute (half-chords)
+  dt_max: 0.1    # largest adaptive step
+  dt_min: 1.0e-6 # a run whose error control needs a smaller step ends failed
   delta: 0.2     # blob radius of the free sheet
-  save_dt: 0.1   # saving interval (a multiple of dt)
-  shedding: point  # newest shed vorticity: point (blob at the TE) or segment (docs/convergence.md)
+  save_dt: 0.1   # saving interval
+  shedding: segment  # newest shed vorticity: segment (behind the TE) or point (blob at the TE)
 
 # Steady runs (ramp of eq. 10, eta = 5): figs. 2, 4, 5, 6, 18 and the initial shapes of every tack.
 steady:

@@ -8,6 +8,7 @@ results_dir: results_quick
 
 numerics:
   m: 17
+  fixed_step: true   # coarse constant steps: the quick check of the pipeline
   dt: 0.02
   delta: 0.2
   save_dt: 0.5

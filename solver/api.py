@@ -26,6 +26,14 @@ def _series(frames):
     return {k: S[k] for k in SERIES_1D + SERIES_2D}
 
 
+def _step_history(sim, frames):
+    """Attributes summarising the steps: rejected steps, smallest and largest step."""
+    h_lo = [f["h_min"] for f in frames if f["steps_per_save"]]
+    h_hi = [f["h_max"] for f in frames if f["steps_per_save"]]
+    return dict(n_rejected=sim.n_rejected, h_min=float(min(h_lo)) if h_lo else np.nan,
+                h_max=float(max(h_hi)) if h_hi else np.nan)
+
+
 def _y_defl(Z):
     """Max distance from the chord line (for choosing among steady seeds)."""
     c = (Z[-1] - Z[0]) / abs(Z[-1] - Z[0])
@@ -87,8 +95,8 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
             shift = float(np.max(np.abs(best - Zr)))
             polished = Simulation(R1, R3, T0, kin, num, best, t0=sim.t)
             f = polished.frame()
-            f["wall_time"] = frames[-1]["wall_time"]
-            f["n_wake"] = frames[-1]["n_wake"]
+            f.update({k: frames[-1][k] for k in ("wall_time", "n_wake", "steps_per_save",
+                                                 "h_min", "h_max")})
             frames[-1] = f
         else:
             reason = "steady polish did not converge; last row is the ramp state"
@@ -97,7 +105,7 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
                  A=float(A), eta=5.0, t_f=float(tf), bump=float(bump),
                  steady_converged=int(converged), ramp_lift_end=float(lift_ramp),
                  polish_shift=shift, wake_dipole_lost=sim.dipole_lost,
-                 n_steps=sim.n_steps, n_jacobians=sim.n_jac,
+                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames),
                  n_newton=sim.n_iter)
     attrs.update(numerics_attrs(num))
     wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),
@@ -141,7 +149,7 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, 
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
                  tack_time=float(tack_time), xi=float(xi), sigma=float(sigma),
                  chord=float(chord), t_i=float(t_i), t_f=float(tf), initial=str(initial_path),
-                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, n_newton=sim.n_iter,
+                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames), n_newton=sim.n_iter,
                  wake_dipole_lost=sim.dipole_lost)
     attrs.update({k: v for k, v in kin.attrs().items() if k not in attrs})
     attrs.update(numerics_attrs(num))

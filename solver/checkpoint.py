@@ -30,7 +30,7 @@ def save(path, sim, frames, n, meta):
     keys = list(frames[0].keys())
     for k in keys:
         arrays[f"f_{k}"] = np.array([f[k] for f in frames])
-    header = json.dumps(dict(meta=meta, n=int(n), scalars=scalars, frame_keys=keys))
+    header = json.dumps(dict(meta=meta, n=n, scalars=scalars, frame_keys=keys))
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
     os.close(fd)
     try:

@@ -115,8 +115,20 @@ def _add_numerics(p):
     g = p.add_argument_group("resolution (defaults from the convergence study, docs/convergence.md)")
     g.add_argument("--m", type=_int_m, default=DEFAULTS.m,
                    help=f"number of Chebyshev-Lobatto nodes on the membrane (default {DEFAULTS.m})")
-    g.add_argument("--dt", type=_finite("--dt", 0, 1, lo_open=True), default=DEFAULTS.dt,
-                   help=f"time step (default {DEFAULTS.dt})")
+    g.add_argument("--rtol", type=_finite("--rtol", 0, 1, lo_open=True), default=None,
+                   help="relative local-error tolerance of the adaptive time step "
+                        f"(default {DEFAULTS.rtol:g}; docs/convergence.md)")
+    g.add_argument("--atol", type=_finite("--atol", 0, 1, lo_open=True), default=None,
+                   help=f"absolute local-error tolerance, in half-chords (default {DEFAULTS.atol:g})")
+    g.add_argument("--dt-max", type=_finite("--dt-max", 0, 1, lo_open=True), default=None,
+                   help=f"largest adaptive time step (default {DEFAULTS.dt_max:g})")
+    g.add_argument("--dt-min", type=_finite("--dt-min", 0, 1, lo_open=True), default=None,
+                   help="smallest adaptive time step; a run whose error control needs a smaller "
+                        f"one ends with status 'failed' (default {DEFAULTS.dt_min:g})")
+    g.add_argument("--fixed-step", action="store_true",
+                   help="constant time step --dt instead of the adaptive step (needs --dt)")
+    g.add_argument("--dt", type=_finite("--dt", 0, 1, lo_open=True), default=None,
+                   help=f"the constant time step of --fixed-step (e.g. {DEFAULTS.dt})")
     g.add_argument("--delta", type=_finite("--delta", 0, 5, lo_open=True), default=DEFAULTS.delta,
                    help=f"blob radius of the free vortex sheet far from the trailing edge (default {DEFAULTS.delta})")
     g.add_argument("--save-dt", type=_finite("--save-dt", 0, None, lo_open=True),
@@ -187,9 +199,23 @@ def build_parser():
 
 
 def _numerics(args):
+    adaptive = {k: getattr(args, k) for k in ("rtol", "atol", "dt_max", "dt_min")}
+    if args.fixed_step:
+        if args.dt is None:
+            raise InputError("--fixed-step needs --dt (the constant time step)")
+        given = [k for k, v in adaptive.items() if v is not None]
+        if given:
+            raise InputError(f"--{given[0].replace('_', '-')} sets the adaptive step and cannot "
+                             "be combined with --fixed-step")
+        chosen = dict(fixed_step=True, dt=args.dt)
+    else:
+        if args.dt is not None:
+            raise InputError("--dt needs --fixed-step (the adaptive step is set by --rtol, "
+                             "--atol, --dt-max, --dt-min)")
+        chosen = {k: v for k, v in adaptive.items() if v is not None}
     try:
-        return Numerics(m=args.m, dt=args.dt, delta=args.delta, save_dt=args.save_dt,
-                        shedding=args.shedding).validate()
+        return Numerics(m=args.m, delta=args.delta, save_dt=args.save_dt,
+                        shedding=args.shedding, **chosen).validate()
     except ValueError as exc:
         msg = str(exc).replace("_", "-").replace(" dt (", " --dt (")
         raise InputError(f"--{msg}") from None
@@ -297,7 +323,7 @@ def _dispatch(args):
 
     num = _numerics(args)
     out = _check_output(args.output)
-    if args.command == "steady":
+    if args.command == "steady" and num.fixed_step:
         _check_steps(args.tf, num.dt)
     ckpt = None if args.no_checkpoint else (args.checkpoint or f"{out}.ckpt")
     if ckpt is not None:
@@ -321,7 +347,7 @@ def _dispatch(args):
         if not 0.0 <= float(steady.attrs["A"]) < 90.0:
             raise InputError(f"--initial: {args.initial} has A = {steady.attrs['A']:g}; "
                              "a tack needs 0 <= A < 90 degrees")
-        if args.tack_time < num.dt:
+        if num.fixed_step and args.tack_time < num.dt:
             raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
                              f"step --dt ({num.dt:g})")
         try:
@@ -345,7 +371,8 @@ def _dispatch(args):
                              f"{args.tack_time:g} ({' '.join(str(exc).split())})") from None
         if args.tf <= args.ti:
             raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
-        _check_steps(args.tf, num.dt)
+        if num.fixed_step:
+            _check_steps(args.tf, num.dt)
         res = simulate_tack(steady, args.R1, args.tack_time, xi=args.xi, sigma=args.sigma,
                             chord=args.chord, t_i=args.ti, tf=args.tf, numerics=num,
                             progress=not args.quiet, initial_path=args.initial, **restart)

@@ -24,7 +24,7 @@ SCHEMA_VERSION = 1
 
 # Per-saved-step datasets, in the order documented in docs/hdf5.md.
 SERIES_1D = ("t", "lift", "drag", "lift_noLES", "drag_noLES", "theta", "chord",
-             "gamma_bound", "wall_time", "n_wake")
+             "gamma_bound", "wall_time", "n_wake", "steps_per_save", "h_min", "h_max")
 SERIES_2D = ("x", "y", "p", "gamma")
 
 

@@ -208,6 +208,10 @@ class _Kinematics:
         """(Theta, Theta', Theta'', C, C', C'') at t in one call (radians, half-chords)."""
         raise NotImplementedError
 
+    def breakpoints(self):
+        """Times where Theta or C is not smooth (adaptive steps land on them)."""
+        return []
+
     def theta(self, t):
         """Trailing-edge angle Theta(t) in radians."""
         return self.state(t)[0]
@@ -352,6 +356,13 @@ class Tack(_Kinematics):
             c1 = np.zeros_like(u)
         c2 = np.zeros_like(u)
         return tuple(_out(t, v) for v in (th, th1, th2, c, c1, c2))
+
+    def breakpoints(self):
+        """Start and end of the tack and, for the slack sail, of the chord shortening."""
+        b = {self.tack_start, self.tack_end}
+        if self.slack:
+            b |= {self.t_i, self.t_i + self.t_s}
+        return sorted(b)
 
     def attrs(self):
         """Parameters for the HDF5 file (A in degrees)."""

@@ -13,10 +13,10 @@ SHEDDING = ("point", "segment")
 class Numerics:
     """Resolution and solver settings (chosen by the convergence study, docs/convergence.md)."""
     m: int = 49                 # Chebyshev-Lobatto nodes
-    dt: float = 0.01            # time step
+    dt: float = 0.01            # fixed step; first step of an adaptive run
     delta: float = 0.2          # blob radius of the free sheet (far from the TE)
     taper: float = 2.0          # blob radius tapers to delta0 within ~taper of the TE (0: none)
-    delta0_ratio: float = 0.5   # blob radius at the trailing edge, in units of dt
+    delta0_ratio: float = 0.5   # blob radius at the trailing edge, in units of dt (fixed)
     save_dt: float = 0.1        # saving interval
     newton_tol: float = 1e-10   # relative step tolerance of the Newton solve
     newton_maxit: int = 12
@@ -24,17 +24,27 @@ class Numerics:
     wake_dmin: float = 1.0      # no coarsening within this distance of the TE
     wake_eps: float = 0.05      # merge neighbours closer than wake_eps * distance to TE
     max_halvings: int = 3
-    shedding: str = "point"     # newest vorticity: "point" (blob at the TE) or "segment"
+    shedding: str = "segment"   # newest vorticity: "segment" behind the TE or "point" (blob at the TE)
+    fixed_step: bool = False    # True: every step is dt; False: error-controlled steps
+    rtol: float = 1e-4          # local error tolerance of adaptive steps, relative ...
+    atol: float = 1e-5          # ... and absolute (half-chords; circulation)
+    dt_max: float = 0.1         # largest adaptive step
+    dt_min: float = 1e-6        # an adaptive step that must go below this ends the run
 
     def validate(self):
         if int(self.m) != self.m or self.m < 9:
             raise ValueError(f"m must be an integer >= 9, got {self.m}")
-        for name in ("dt", "delta", "save_dt", "newton_tol", "wake_eps"):
+        for name in ("dt", "delta", "save_dt", "newton_tol", "wake_eps", "rtol", "atol",
+                     "dt_max", "dt_min"):
             v = getattr(self, name)
             if not np.isfinite(v) or v <= 0:
                 raise ValueError(f"{name} must be > 0, got {v}")
         if self.shedding not in SHEDDING:
             raise ValueError(f"shedding must be one of {', '.join(SHEDDING)}, got {self.shedding!r}")
+        if self.dt_min > self.dt_max:
+            raise ValueError(f"dt_min ({self.dt_min}) must be <= dt_max ({self.dt_max})")
+        if not self.fixed_step:
+            return self
         if self.save_dt < self.dt * (1 - 1e-12):
             raise ValueError(f"save_dt ({self.save_dt}) must be >= dt ({self.dt})")
         n = self.save_dt / self.dt

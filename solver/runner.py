@@ -1,5 +1,6 @@
 """The run loop: step a `Simulation` to t_end, saving frames, with progress and checkpoints."""
 import json
+import math
 import os
 import sys
 import time
@@ -8,75 +9,184 @@ import numpy as np
 
 from . import checkpoint as ckpt
 from .simulation import PhysicsFailure
+from .stepsize import GROW_MAX, StepController
 
 
 def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None,
         checkpoint_every=120.0, meta=None):
-    """Step `sim` to t_end on the grid of sim.num.dt, saving every save_dt.
+    """Step `sim` to t_end, saving a frame at every t_start + k save_dt (and at t_end).
 
-    With `checkpoint` (a path), the full state is written there every `checkpoint_every`
-    wall seconds; if the file exists and its `meta` matches, the run resumes from it
-    (bitwise identical to an uninterrupted run). Returns (frames, status, reason) with
-    status 'completed' or 'failed'.
+    Steps are error-controlled (`_adaptive`) unless sim.num.fixed_step, when they are
+    sim.num.dt on a fixed grid (`_fixed`). Each frame records the steps taken since the
+    previous one and their smallest and largest size. With `checkpoint` (a path), the
+    full state is written there every `checkpoint_every` wall seconds; if the file exists
+    and its `meta` matches, the run resumes from it (bitwise identical to an uninterrupted
+    run). Returns (frames, status, reason) with status 'completed' or 'failed'.
     """
-    dt = sim.num.dt
-    nsave = int(round(save_dt / dt))
+    num = sim.num
     t_start = sim.t
-    n_total = int(round((t_end - t_start) / dt))
-    meta = dict(meta or {}, t_start=t_start, t_end=t_end, save_dt=save_dt, dt=dt)
+    meta = dict(meta or {}, t_start=t_start, t_end=t_end, save_dt=save_dt, dt=num.dt)
     meta = json.loads(json.dumps(meta))
-    sim.set_grid(t_start, dt, n_total)
-    n_start, wall_offset, frames = 1, 0.0, None
-    if checkpoint is not None and os.path.exists(checkpoint):
-        try:
-            cmeta, n_done, state, frames = ckpt.load(checkpoint)
-        except ValueError as exc:
-            print(f"{label} ignoring {exc}", file=sys.stderr, flush=True)
-            cmeta = None
-        if cmeta == meta:
-            sim.set_state(state)
-            n_start = n_done + 1
-            wall_offset = frames[-1]["wall_time"]
-            print(f"{label} resuming from checkpoint {checkpoint} at t = {sim.t:g}",
-                  file=sys.stderr, flush=True)
-        else:
-            if cmeta is not None:
-                print(f"{label} checkpoint {checkpoint} is for other parameters; starting afresh",
+    loop = _Loop(sim, t_end, save_dt, progress, label, every, checkpoint, checkpoint_every, meta)
+    resumed = loop.resume()
+    if num.fixed_step:
+        status, reason = _fixed(loop, resumed)
+    else:
+        status, reason = _adaptive(loop, resumed)
+    frames = loop.frames
+    if status == "failed" and frames[-1]["t"] < sim.t:
+        loop.save_frame()
+    return frames, status, reason
+
+
+class _Loop:
+    """What both loops share: frames, step statistics, progress lines and checkpoints."""
+
+    def __init__(self, sim, t_end, save_dt, progress, label, every, checkpoint,
+                 checkpoint_every, meta):
+        self.sim, self.t_end, self.save_dt = sim, t_end, save_dt
+        self.progress, self.label, self.every = progress, label, every
+        self.checkpoint, self.checkpoint_every, self.meta = checkpoint, checkpoint_every, meta
+        self.t_start = sim.t
+        self.frames = None
+        self.wall_offset = 0.0
+        self.steps_done = 0
+        self._interval_reset()
+
+    def _interval_reset(self):
+        self.n_interval, self.h_lo, self.h_hi = 0, np.inf, 0.0
+
+    def took(self, h):
+        self.n_interval += 1
+        self.steps_done += 1
+        self.h_lo = min(self.h_lo, h)
+        self.h_hi = max(self.h_hi, h)
+
+    def resume(self):
+        """Load a matching checkpoint; returns its loop position, or None."""
+        sim, path, label = self.sim, self.checkpoint, self.label
+        pos = None
+        if path is not None and os.path.exists(path):
+            try:
+                cmeta, pos, state, frames = ckpt.load(path)
+            except ValueError as exc:
+                print(f"{label} ignoring {exc}", file=sys.stderr, flush=True)
+                cmeta = None
+            if cmeta == self.meta:
+                sim.set_state(state)
+                self.frames = frames
+                self.wall_offset = frames[-1]["wall_time"]
+                print(f"{label} resuming from checkpoint {path} at t = {sim.t:g}",
                       file=sys.stderr, flush=True)
-            frames = None
-    wall0 = time.perf_counter() - wall_offset
-    if frames is None:
-        f = sim.frame()
-        f["wall_time"] = 0.0
-        frames = [f]
-    last_print = last_ckpt = time.perf_counter()
-    status, reason = "completed", ""
+            else:
+                if cmeta is not None:
+                    print(f"{label} checkpoint {path} is for other parameters; starting afresh",
+                          file=sys.stderr, flush=True)
+                pos = None
+        self.wall0 = time.perf_counter() - self.wall_offset
+        self.last_print = self.last_ckpt = time.perf_counter()
+        if self.frames is None:
+            self.save_frame(first=True)
+        return pos
+
+    def save_frame(self, first=False):
+        f = self.sim.frame()
+        f["wall_time"] = time.perf_counter() - self.wall0 if not first else 0.0
+        f["steps_per_save"] = self.n_interval
+        f["h_min"] = self.h_lo if self.n_interval else np.nan
+        f["h_max"] = self.h_hi if self.n_interval else np.nan
+        self.frames.append(f) if self.frames is not None else setattr(self, "frames", [f])
+        self._interval_reset()
+
+    def tick(self, position, done):
+        """Checkpoint and progress between steps; position is what `resume` gives back."""
+        now = time.perf_counter()
+        sim = self.sim
+        if self.checkpoint is not None and now - self.last_ckpt > self.checkpoint_every and not done:
+            ckpt.save(self.checkpoint, sim, self.frames, position, self.meta)
+            self.last_ckpt = time.perf_counter()
+        if self.progress and now - self.last_print > self.every:
+            elapsed = now - self.wall0 - self.wall_offset
+            rate = self.steps_done / elapsed
+            frac = (sim.t - self.t_start) / max(self.t_end - self.t_start, 1e-300)
+            eta = elapsed * (1.0 - frac) / max(frac, 1e-12)
+            print(f"{self.label} t = {sim.t:8.2f} / {self.t_end:g}  {rate:7.1f} steps/s  "
+                  f"h {sim.h_prev or 0.0:.2e}  wake {sim.nw:5d}  ETA {eta:6.0f} s",
+                  file=sys.stderr, flush=True)
+            self.last_print = now
+
+
+def _fixed(loop, resumed):
+    """Steps of exactly num.dt on the grid t_start + n dt."""
+    sim = loop.sim
+    dt = sim.num.dt
+    nsave = int(round(loop.save_dt / dt))
+    n_total = int(round((loop.t_end - loop.t_start) / dt))
+    sim.set_grid(loop.t_start, dt, n_total)
+    n_start = 1 if resumed is None else resumed["n"] + 1
+    if resumed is not None:
+        loop.n_interval, loop.h_lo, loop.h_hi = resumed["interval"]
     for n in range(n_start, n_total + 1):
         try:
             sim.advance(dt)
         except PhysicsFailure as exc:
-            status, reason = "failed", str(exc)
-            break
-        sim.t = t_start + n * dt          # on the grid: no drift from summing steps
-        now = time.perf_counter()
+            return "failed", str(exc)
+        sim.t = loop.t_start + n * dt          # on the grid: no drift from summing steps
+        loop.took(dt)
         if n % nsave == 0 or n == n_total:
-            f = sim.frame()
-            f["wall_time"] = now - wall0
-            frames.append(f)
-        if checkpoint is not None and now - last_ckpt > checkpoint_every and n < n_total:
-            ckpt.save(checkpoint, sim, frames, n, meta)
-            last_ckpt = time.perf_counter()
-        if progress and now - last_print > every:
-            rate = (n - n_start + 1) / (now - wall0 - wall_offset)
-            eta = (n_total - n) / rate
-            print(f"{label} t = {sim.t:8.2f} / {t_end:g}  {rate:7.1f} steps/s  "
-                  f"wake {sim.nw:5d}  ETA {eta:6.0f} s", file=sys.stderr, flush=True)
-            last_print = now
-    if status == "failed" and frames[-1]["t"] < sim.t:
-        f = sim.frame()
-        f["wall_time"] = time.perf_counter() - wall0
-        frames.append(f)
-    return frames, status, reason
+            loop.save_frame()
+        loop.tick(dict(n=n, interval=[loop.n_interval, loop.h_lo, loop.h_hi]), n == n_total)
+    return "completed", ""
+
+
+def _adaptive(loop, resumed):
+    """Error-controlled steps (solver.stepsize) that land exactly on every save time and on
+    the kinematics' breakpoints (where Theta or C is not smooth)."""
+    sim, num = loop.sim, loop.sim.num
+    ctrl = StepController(num.dt, num.dt_min, num.dt_max)
+    n_save = max(1, int(round((loop.t_end - loop.t_start) / loop.save_dt)))
+    saves = loop.t_start + loop.save_dt * np.arange(1, n_save + 1)
+    saves = saves[saves < loop.t_end - 1e-9 * loop.save_dt].tolist() + [loop.t_end]
+    kin_breaks = [] if sim.kin is None or sim.shape is not None else sim.kin.breakpoints()
+    k = 0
+    if resumed is not None:
+        k = resumed["k"]
+        ctrl.set_state(resumed["ctrl"])
+        loop.n_interval, loop.h_lo, loop.h_hi = resumed["interval"]
+    while k < len(saves):
+        T = saves[k]
+        stops = [b for b in kin_breaks if sim.t < b < T - 1e-12] + [T]
+        target = stops[0]
+        h = ctrl.h
+        if sim.h_prev is not None:
+            h = min(h, GROW_MAX * sim.h_prev)
+        r = target - sim.t
+        n_left = max(1, math.ceil(r / h * (1.0 - 1e-9)))
+        h = r / n_left           # even steps to the next stop: no slivers, few step changes
+        land = n_left == 1
+        try:
+            err = sim.step(h, max_error=1.0)
+        except PhysicsFailure as exc:
+            if 0.25 * h < num.dt_min:
+                return "failed", f"{exc}; the step cannot go below dt_min = {num.dt_min:g}"
+            ctrl.rejected(h, np.inf)
+            continue
+        if not err <= 1.0:
+            if h <= num.dt_min * (1 + 1e-9):
+                return "failed", (f"local error {err:.3g} x tolerance at t = {sim.t + h:.6g} "
+                                  f"needs a step below dt_min = {num.dt_min:g}")
+            ctrl.rejected(h, err)
+            continue
+        if land:
+            sim.t = target       # exactly on the save time or breakpoint
+        loop.took(h)
+        ctrl.accepted(h, err)
+        if land and target == T:
+            loop.save_frame()
+            k += 1
+        loop.tick(dict(k=k, ctrl=ctrl.get_state(),
+                       interval=[loop.n_interval, loop.h_lo, loop.h_hi]), k == len(saves))
+    return "completed", ""
 
 
 def stack(frames):

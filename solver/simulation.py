@@ -20,6 +20,15 @@ from .wake import blob_radii, coarsen, wake_self_velocity, wake_velocity_at
 STARTING_VORTEX_DISTANCE = 1.0e4
 
 
+#: Milne's constant for BDF2 with a quadratic predictor at constant steps: local error
+#: = (2/9) / (2/9 + 5/12) |corrector - predictor| = 8/23 |corrector - predictor|.
+ERROR_CONSTANT = 8.0 / 23.0
+
+#: An adaptive step keeps the stored inverse Jacobian (with its Broyden updates) while the
+#: BDF2 coefficient a0 ~ 1/h stays within this relative change of the one it was built at.
+JACOBIAN_A0_CHANGE = 0.5
+
+
 class PhysicsFailure(Exception):
     """The solve cannot proceed (Newton divergence, non-finite values, runaway stretch)."""
 
@@ -30,6 +39,15 @@ def bdf2_coefficients(h, h_prev):
         return 1.0 / h, -1.0 / h, 0.0
     w = h / h_prev
     return (1 + 2 * w) / ((1 + w) * h), -(1 + w) / h, w * w / ((1 + w) * h)
+
+
+def ab2_weights(h, h_prev):
+    """Variable-step Adams-Bashforth 2: y^{n+1} = y^n + h (c1 f^n - c2 f^{n-1}).
+
+    With w = h / h_prev, c1 = 1 + w/2 and c2 = w/2; the first step (no history) uses
+    f^{n-1} = f^n, i.e. Euler."""
+    w = 1.0 if h_prev is None else h / h_prev
+    return 1 + 0.5 * w, 0.5 * w
 
 
 class Simulation:
@@ -43,8 +61,8 @@ class Simulation:
     """
 
     STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
-                    "d2w", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
-    STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps",
+                    "d2w", "r0w", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
+    STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps", "n_rejected",
                      "dipole_lost")
     REBUILT = ("R1", "R3", "T0", "shape", "kin", "num", "m", "ops", "alpha", "work", "_grid")
 
@@ -71,6 +89,7 @@ class Simulation:
         self.uw = np.zeros(cap, dtype=np.complex128)
         self.uw_prev = np.zeros(cap, dtype=np.complex128)
         self.d2w = np.zeros(cap)
+        self.r0w = np.full(cap, numerics.delta0)   # blob radius floor of each element
         self.nw = 0
         if wake is not None:
             zw, gw = wake
@@ -85,6 +104,7 @@ class Simulation:
         self.n_jac = 0
         self.n_iter = 0
         self.n_steps = 0
+        self.n_rejected = 0
         self.dipole_lost = 0.0      # first moment changed by opposite-sign merges (wake.coarsen)
         # bound-sheet state of the initial shape (steady flow solve: membrane at rest)
         u = self._unknowns(self.Z1)
@@ -121,6 +141,7 @@ class Simulation:
         self._ensure_capacity()
         self.zw[self.nw] = z
         self.gw[self.nw] = -self.gamma_bound
+        self.r0w[self.nw] = self.num.delta0
         self.nw += 1
         self._velocities_of_wake()
         self.uw_prev[:self.nw] = self.uw[:self.nw]
@@ -151,18 +172,23 @@ class Simulation:
 
     def _radii(self, zte):
         n = self.num
-        blob_radii(self.zw, self.nw, zte, n.delta, n.taper, n.delta0, self.d2w)
+        blob_radii(self.zw, self.nw, zte, n.delta, n.taper, self.r0w, self.d2w)
+
+    def _delta0(self, h):
+        """Blob radius floor of the element shed by a step h (fixed steps: of dt)."""
+        n = self.num
+        return n.delta0 if n.fixed_step else n.delta0_ratio * h
 
     def _free_sheet(self, h):
         n = self.num
-        d2new = n.delta0 ** 2 + (n.delta ** 2 if n.taper <= 0 else
+        d2new = self._delta0(h) ** 2 + (n.delta ** 2 if n.taper <= 0 else
                                  n.delta ** 2 * (1 - np.exp(-(n.place * h / n.taper) ** 2)))
         return FreeSheet(self.zw, self.gw, self.d2w, self.nw, d2new, n.place, h,
                          n.shedding == "segment")
 
     def _ensure_capacity(self):
         if self.nw + 2 > self.zw.size:
-            for name in ("zw", "gw", "uw", "uw_prev", "d2w"):
+            for name in ("zw", "gw", "uw", "uw_prev", "d2w", "r0w"):
                 old = getattr(self, name)
                 new = np.zeros(2 * old.size, dtype=old.dtype)
                 new[:old.size] = old
@@ -196,19 +222,44 @@ class Simulation:
         acc = (self.V1 - self.V2) / self.h_prev
         return self.Z1 + h * self.V1 + 0.5 * h * h * acc
 
+    def _local_error(self, h, Zpred):
+        """Scaled estimate of the step's local error (1 = at tolerance), by Milne's device.
+
+        Predictor: the second-order extrapolations of zeta (all nodes, so the prescribed
+        trailing edge counts: fast kinematics shrink the step) and of h d_t zeta; corrector:
+        the BDF2 solution. Both are O(h^3) accurate, so their difference estimates the local
+        error; ERROR_CONSTANT is its constant-step ratio to BDF2's own. Max norm over nodes
+        of |difference| / (atol + rtol |zeta|). The bound circulation is left out: the
+        discrete shedding gives it a step-to-step ripple that does not shrink with h.
+        """
+        w = self.work
+        num = self.num
+        if self.h_prev is None:
+            Vpred = self.V1
+        else:
+            Vpred = self.V1 + (h / self.h_prev) * (self.V1 - self.V2)
+        sz = num.atol + num.rtol * np.abs(w.Z)
+        e = max(np.max(np.abs(w.Z - Zpred) / sz), np.max(h * np.abs(w.Zt - Vpred) / sz))
+        return ERROR_CONSTANT * e
+
     # ---- stepping ----------------------------------------------------------------
-    def step(self, h):
-        """One BDF2 step of size h. Raises PhysicsFailure (state unchanged) if it fails."""
+    def step(self, h, max_error=None):
+        """One BDF2 step of size h; raises PhysicsFailure (state unchanged) if it fails.
+
+        With `max_error`, the local error estimate (`_local_error`) is returned and the step
+        is taken only if it is <= max_error; otherwise the state is left unchanged.
+        """
         m, nw = self.m, self.nw
         work = self.work
         zw_save = self.zw[:nw].copy()
-        w = 1.0 if self.h_prev is None else h / self.h_prev
-        self.zw[:nw] += h * ((1 + 0.5 * w) * self.uw[:nw] - 0.5 * w * self.uw_prev[:nw])
+        c1, c2 = ab2_weights(h, self.h_prev)
+        self.zw[:nw] += h * (c1 * self.uw[:nw] - c2 * self.uw_prev[:nw])
         t1 = self.t + h
         zte = self._te(t1)
         self._radii(zte)
         a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
         hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, self.Gam1, self.Gam2)
+        Zpred = self._predict(h)
         if self.shape is not None:
             Zp = np.asarray(self.shape(t1), dtype=np.complex128)
             wake_velocity_at(Zp, self.zw, self.gw, nw, self.d2w, work.W)
@@ -221,11 +272,12 @@ class Simulation:
                 status, gnew, znew = 2, 0.0, 0j
             its, nj = 0, 0
         else:
-            Zpred = self._predict(h)
-            Zpred[-1] = zte
-            wake_velocity_at(Zpred, self.zw, self.gw, nw, self.d2w, work.W)
-            u = self._unknowns(Zpred)
-            if self.jac_h != a0:
+            Zguess = Zpred.copy()
+            Zguess[-1] = zte
+            wake_velocity_at(Zguess, self.zw, self.gw, nw, self.d2w, work.W)
+            u = self._unknowns(Zguess)
+            if self.jac_h is None or (self.jac_h != a0 if self.num.fixed_step else
+                                      abs(a0 / self.jac_h - 1.0) > JACOBIAN_A0_CHANGE):
                 self.have_jac = False
             try:
                 status, its, nj, gnew, znew = newton(
@@ -245,6 +297,13 @@ class Simulation:
                 status, "runaway stretch or non-finite state")
             raise PhysicsFailure(f"{reason} at t = {t1:.6g} (h = {h:.3g})")
         self.have_jac = True
+        err = None
+        if max_error is not None:
+            err = self._local_error(h, Zpred)
+            if not err <= max_error:
+                self.zw[:nw] = zw_save
+                self.n_rejected += 1
+                return err
         self.Z2, self.Z1 = self.Z1, work.Z.copy()
         self.V2, self.V1 = self.V1, work.Zt.copy()
         self.Gam2, self.Gam1 = self.Gam1, work.Gam.copy()
@@ -253,6 +312,7 @@ class Simulation:
         self._ensure_capacity()
         self.zw[nw] = znew
         self.gw[nw] = gnew
+        self.r0w[nw] = self._delta0(h)
         self.nw = nw + 1
         self.uw_prev[:self.nw] = self.uw[:self.nw]
         self._velocities_of_wake()
@@ -260,9 +320,10 @@ class Simulation:
         self.t = t1
         self.h_prev = h
         self.n_steps += 1
-        self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.nw,
+        self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.r0w, self.nw,
                                    zte, self.num.wake_dmin, self.num.wake_eps)
         self.dipole_lost += lost
+        return err
 
     def advance(self, H, depth=0):
         """Advance by H, splitting into halves on failure (at most max_halvings deep)."""

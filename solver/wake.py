@@ -20,16 +20,18 @@ def blob(d, delta2):
 
 @jit
 def blob_radii(zw, nw, z_te, delta, taper, delta0, d2):
-    """Squared blob radii d2[k] = delta0^2 + delta^2 (1 - exp(-(|z_k - z_TE|/taper)^2)).
+    """Squared blob radii d2[k] = delta0_k^2 + delta^2 (1 - exp(-(|z_k - z_TE|/taper)^2)).
 
     The regularisation is tapered towards the trailing edge so that the body feels the
-    newly shed vorticity almost as point vortices (docs/method.md, Wagner test)."""
+    newly shed vorticity almost as point vortices (docs/method.md, Wagner test). Its floor
+    delta0_k is per element: proportional to the step that shed it, so that neighbouring
+    elements near the trailing edge overlap alike whatever the step."""
     for k in range(nw):
         d = abs(zw[k] - z_te)
         if taper > 0.0:
-            d2[k] = delta0 * delta0 + delta * delta * (1.0 - np.exp(-(d / taper) ** 2))
+            d2[k] = delta0[k] * delta0[k] + delta * delta * (1.0 - np.exp(-(d / taper) ** 2))
         else:
-            d2[k] = delta0 * delta0 + delta * delta
+            d2[k] = delta0[k] * delta0[k] + delta * delta
 
 
 @jit
@@ -85,7 +87,7 @@ def wake_self_velocity(zw, gw, nw, d2, out):
 
 
 @jit
-def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
+def coarsen(zw, gw, uw, uw_prev, r0, nw, z_te, dmin, eps):
     """Merge adjacent elements far from the trailing edge.
 
     Elements k, k+1 (adjacent in shedding order, the newest never) merge when both lie
@@ -96,7 +98,7 @@ def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
     (the tiny, sign-alternating elements shed in near-steady flow) go to the
     |Gamma|-weighted centroid; the first moment then changes by 2ab(z_1 - z_2)/(a + b)
     (a, b the two |Gamma|), whose modulus is returned summed as `dipole_lost`.
-    Velocities are averaged with the same weights.
+    Velocities are averaged with the same weights; the radius floor r0 is the larger one.
     Returns (new nw, number of merges, dipole_lost).
     """
     if nw < 3:
@@ -125,6 +127,7 @@ def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
                 zw[out] = wa * a + wb * b
                 uw[out] = wa * uw[k] + wb * uw[k + 1]
                 uw_prev[out] = wa * uw_prev[k] + wb * uw_prev[k + 1]
+                r0[out] = max(r0[k], r0[k + 1])
                 gw[out] = ga + gb
                 nmerge += 1
                 out += 1
@@ -134,6 +137,7 @@ def coarsen(zw, gw, uw, uw_prev, nw, z_te, dmin, eps):
         gw[out] = gw[k]
         uw[out] = uw[k]
         uw_prev[out] = uw_prev[k]
+        r0[out] = r0[k]
         out += 1
         k += 1
     return out, nmerge, dipole_lost

@@ -24,7 +24,7 @@ from solver import __version__, cli, simulation
 from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
-FAST = ["--m", "13", "--dt", "0.05", "--quiet"]
+FAST = ["--m", "13", "--fixed-step", "--dt", "0.05", "--quiet"]
 
 
 def run_cli(argv):
@@ -91,6 +91,7 @@ def inputs(tmp_path_factory):
 
 STEADY = ["steady", "--R3", "10", "--T0", "1", "--A", "5", "--tf", "5", *FAST]
 TACK = ["tack", "--initial", "{steady}", "--R1", "1", "--tack-time", "2", "--tf", "8", *FAST]
+ADAPTIVE = [a for a in STEADY if a not in ("--fixed-step", "--dt", "0.05")]
 
 
 def with_flags(base, changes):
@@ -132,6 +133,15 @@ BAD = [
     (STEADY, {"--delta": "0"}, "--delta"), (STEADY, {"--delta": "6"}, "--delta"),
     (STEADY, {"--shedding": "vortex"}, "--shedding"),
     (STEADY, {"--checkpoint-every": "0"}, "--checkpoint-every"),
+    # time stepping: fixed or adaptive
+    (STEADY, {"--fixed-step": None}, "--dt needs --fixed-step"),
+    (STEADY, {"--dt": None}, "--fixed-step needs --dt"),
+    (STEADY, {"--rtol": "1e-3"}, "--rtol"), (STEADY, {"--dt-max": "0.1"}, "--dt-max"),
+    (ADAPTIVE, {"--rtol": "0"}, "--rtol"), (ADAPTIVE, {"--rtol": "-1e-4"}, "--rtol"),
+    (ADAPTIVE, {"--rtol": "nan"}, "--rtol"), (ADAPTIVE, {"--atol": "0"}, "--atol"),
+    (ADAPTIVE, {"--atol": "x"}, "--atol"), (ADAPTIVE, {"--dt-max": "0"}, "--dt-max"),
+    (ADAPTIVE, {"--dt-min": "-1"}, "--dt-min"), (ADAPTIVE, {"--dt-max": "2"}, "--dt-max"),
+    (ADAPTIVE, {"--dt-min": "0.2", "--dt-max": "0.1"}, "--dt-min"),
     # flags
     (STEADY, {"--R3": None}, "--R3"), (STEADY, {"--A": None}, "--A"),
     (STEADY, {"--foo": "1"}, "--foo"), (STEADY, {"--R": "1"}, "--R"),
@@ -419,10 +429,10 @@ def test_physics_failure_is_a_result(tmp_path):
 def _failing_step(t_fail, exc):
     real = simulation.Simulation.step
 
-    def step(self, h):
+    def step(self, h, max_error=None):
         if self.t + h > t_fail:
             raise exc(f"injected at t = {self.t + h:.6g}")
-        return real(self, h)
+        return real(self, h, max_error)
     return step
 
 
@@ -456,7 +466,7 @@ def test_bug_exits_nonzero_real_command_line(tmp_path):
     code = (
         "import sys\n"
         "from solver import simulation\n"
-        "def boom(self, h):\n"
+        "def boom(self, h, max_error=None):\n"
         "    raise KeyError('a bug')\n"
         "simulation.Simulation.step = boom\n"
         "from solver.cli import main\n"

@@ -40,18 +40,19 @@ def test_wagner_impulsive_start_default_resolution():
 
 
 def test_wagner_error_shrinks_with_time_step():
-    """With delta0 = dt/2 the error at t = 5 falls as dt goes 0.02 -> 0.005 (below that it
+    """Fixed steps, point shedding: with delta0 = dt/2 the error at t = 5 falls as dt goes 0.02 -> 0.005 (below that it
     levels off at 0.2-0.35 %; docs/validation.md)."""
     errs = []
     for dt in (0.02, 0.01, 0.005):
-        t, phi, _ = wagner_lift(Numerics(dt=dt, save_dt=0.1), t_end=5.0)
+        t, phi, _ = wagner_lift(Numerics(dt=dt, save_dt=0.1, fixed_step=True, shedding="point"),
+                                t_end=5.0)
         errs.append(abs(np.interp(5.0, t, phi) / WAGNER[5.0] - 1))
     assert errs[0] > errs[1] > errs[2]
     assert errs[2] < 0.6 * errs[0] and errs[0] < 0.01
 
 
-def test_non_flipping_tack_is_converged_in_dt_at_the_default():
-    """docs/convergence.md: the group-B tack (R3 = 10, T0 = 0.1, A = 5 deg, R1 = 1,
+def test_non_flipping_tack_is_converged_in_fixed_dt():
+    """docs/convergence.md: with fixed steps and point shedding, the group-B tack (R3 = 10, T0 = 0.1, A = 5 deg, R1 = 1,
     tack_time = 10) changes by < 0.5 % over its whole history when dt is halved from the
     default (measured 1.1e-3 in y_mid, 2.5e-3 in lift at t_f = 50), and by less than when
     dt is doubled from dt/2 to dt (the step refinement converges)."""
@@ -59,7 +60,7 @@ def test_non_flipping_tack_is_converged_in_dt_at_the_default():
     st = simulate_steady(10.0, 0.1, 5.0, numerics=base, progress=False)
     runs = {}
     for dt in (0.02, 0.01, 0.005):
-        num = Numerics(dt=dt)
+        num = Numerics(dt=dt, fixed_step=True, shedding="point")
         r = simulate_tack(st, R1=1.0, tack_time=10.0, xi=0.0, tf=30.0, numerics=num,
                           progress=False)
         assert r.attrs["status"] == "completed"
@@ -86,7 +87,8 @@ def test_wagner_segment_shedding_is_independent_of_dt_and_converges_in_m():
     (0.68 % at m = 33, 0.51 % at 49, 0.42 % at 65)."""
     errs = {}
     for m, dt in ((49, 0.02), (49, 0.005), (33, 0.01), (65, 0.01)):
-        t, phi, sim = wagner_lift(Numerics(m=m, dt=dt, save_dt=0.1, shedding="segment"), t_end=5.0)
+        t, phi, sim = wagner_lift(Numerics(m=m, dt=dt, save_dt=0.1, shedding="segment",
+                                                fixed_step=True), t_end=5.0)
         errs[m, dt] = np.interp(5.0, t, phi) / WAGNER[5.0] - 1
         assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
         if m == 49:

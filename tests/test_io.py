@@ -60,7 +60,7 @@ def real_file(tmp_path_factory):
     """One small real steady run (the default numba cache: compiled once per machine)."""
     path = tmp_path_factory.mktemp("real") / "steady.h5"
     r = subprocess.run([sys.executable, "-m", "solver", "steady", "--R3", "10", "--T0", "1",
-                        "--A", "5", "--m", "13", "--dt", "0.05", "--tf", "5", "--quiet",
+                        "--A", "5", "--m", "13", "--fixed-step", "--dt", "0.05", "--tf", "5", "--quiet",
                         "-o", str(path)], capture_output=True, text=True, cwd=REPO,
                        timeout=300)
     assert r.returncode == 0, r.stderr

@@ -77,7 +77,7 @@ def test_coarsening_same_sign_conserves_first_moment_exactly(rng):
     gw = rng.uniform(0.1, 1.0, size=n)
     uw = rng.normal(size=n) + 1j * rng.normal(size=n)
     G0, M0 = gw.sum(), (gw * zw).sum()
-    nw, nmerge, lost = coarsen(zw, gw, uw, uw.copy(), n, 1.0 + 0j, 0.5, 0.05)
+    nw, nmerge, lost = coarsen(zw, gw, uw, uw.copy(), np.zeros(n), n, 1.0 + 0j, 0.5, 0.05)
     assert nmerge > 0 and lost == 0.0
     assert abs(gw[:nw].sum() - G0) < 1e-12
     assert abs((gw[:nw] * zw[:nw]).sum() - M0) < 1e-11
@@ -92,7 +92,7 @@ def test_coarsening_conserves_circulation_and_first_moment(rng):
     up = uw.copy()
     G0, M0 = gw.sum(), (gw * zw).sum()
     z_newest, g_newest = zw[-1], gw[-1]
-    nw, nmerge, lost = coarsen(zw, gw, uw, up, n, 1.0 + 0j, 0.5, 0.05)
+    nw, nmerge, lost = coarsen(zw, gw, uw, up, np.zeros(n), n, 1.0 + 0j, 0.5, 0.05)
     assert nmerge > 0 and nw == n - nmerge
     assert abs(gw[:nw].sum() - G0) < 1e-12
     # the first moment changes only through opposite-sign merges, by at most `lost`

@@ -22,9 +22,9 @@ from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
 STEADY = ["steady", "--R3", "10", "--T0", "1", "--A", "5", "--m", "13", "--dt", "0.05",
-          "--tf", "5", "--quiet"]
+          "--tf", "5", "--fixed-step", "--quiet"]
 TACK = ["tack", "--R1", "1", "--tack-time", "2", "--xi", "0.1", "--sigma", "0.2", "--tf", "8",
-        "--m", "13", "--dt", "0.05", "--quiet"]
+        "--m", "13", "--dt", "0.05", "--fixed-step", "--quiet"]
 NONDETERMINISTIC = {"wall_time"}
 
 
@@ -106,6 +106,8 @@ def test_file_records_parameters_versions_commit(twice, name, args):
     a = sio.read_attrs(path)
     assert a["status"] == "completed" and a["kind"] == args[0]
     flags = dict(zip(args[1::2], args[2::2]))
+    flags.pop("--fixed-step")
+    assert a["fixed_step"] == 1
     names = {"--tf": "t_f", "--tack-time": "tack_time"}
     for flag, value in flags.items():
         if flag == "--quiet":

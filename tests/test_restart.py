@@ -17,7 +17,7 @@ from solver.numerics import Numerics
 from solver.runner import run
 from solver.simulation import Simulation
 
-NUM = dict(m=13, dt=0.05, save_dt=0.1)
+NUM = dict(m=13, dt=0.05, save_dt=0.1, fixed_step=True)
 
 
 @pytest.fixture(scope="module")
@@ -28,11 +28,12 @@ def steady_file(tmp_path_factory):
     return path
 
 
-def tack_cmd(steady, out, tf, every):
+def tack_cmd(steady, out, tf, every, fixed=True):
+    steps = ["--fixed-step", "--dt", str(NUM["dt"])] if fixed else ["--rtol", "1e-5", "--atol", "1e-6"]
     return [sys.executable, "-m", "solver", "tack", "--initial", str(steady), "--R1", "1",
             "--tack-time", "10", "--xi", "0.2", "--tf", str(tf), "--m", str(NUM["m"]),
-            "--dt", str(NUM["dt"]), "--save-dt", str(NUM["save_dt"]),
-            "--checkpoint-every", str(every), "-o", str(out)]
+            *steps, "--save-dt", str(NUM["save_dt"]), "--checkpoint-every", str(every),
+            "-o", str(out)]
 
 
 def datasets(path):
@@ -83,13 +84,16 @@ def test_every_attribute_is_declared_state_or_rebuilt(steady_file):
     assert set(vars(a)) == set(declared)
 
 
-def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path):
+@pytest.mark.parametrize("fixed", [True, False], ids=["fixed", "adaptive"])
+def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path, fixed):
+    """Also for adaptive steps: the controller's state is part of the checkpoint."""
     tf = 400.0
     ref = tmp_path / "ref.h5"
-    subprocess.run(tack_cmd(steady_file, ref, tf, 1000) + ["--quiet"], check=True)
+    subprocess.run(tack_cmd(steady_file, ref, tf, 1000, fixed) + ["--quiet"], check=True)
     out = tmp_path / "killed.h5"
     cp = tmp_path / "killed.h5.ckpt"
-    p = subprocess.Popen(tack_cmd(steady_file, out, tf, 0.2), stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen(tack_cmd(steady_file, out, tf, 0.2, fixed), stderr=subprocess.PIPE,
+                         text=True)
     t0 = time.time()
     while not cp.exists() and time.time() - t0 < 120:
         time.sleep(0.05)
@@ -99,7 +103,8 @@ def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path):
     os.kill(p.pid, signal.SIGKILL)
     p.wait()
     assert not out.exists()            # an interrupted run leaves only its checkpoint
-    done = subprocess.run(tack_cmd(steady_file, out, tf, 0.3), capture_output=True, text=True)
+    done = subprocess.run(tack_cmd(steady_file, out, tf, 0.3, fixed), capture_output=True,
+                          text=True)
     assert done.returncode == 0, done.stderr
     assert "resuming from checkpoint" in done.stderr
     assert not cp.exists()

@@ -343,11 +343,22 @@ def test_run_names_are_parameter_functions():
 
 
 def test_shedding_model_names_its_own_run_folder():
-    n = dict(m=49, dt=0.01, delta=0.2, save_dt=0.1)
+    n = dict(m=49, dt=0.01, delta=0.2, save_dt=0.1, fixed_step=True)
     steady, tack = {"tf": None, "bump": 1e-3}, {"t_i": 5, "t_f": 500}
     point = rs.numerics_tag(n, steady, tack)
     assert rs.numerics_tag(dict(n, shedding="point"), steady, tack) == point
     assert rs.numerics_tag(dict(n, shedding="segment"), steady, tack) == point + "_shedsegment"
+
+
+def test_fixed_and_adaptive_steps_never_share_a_run_folder():
+    steady, tack = {"tf": None, "bump": 1e-3}, {"t_i": 5, "t_f": 500}
+    adaptive = dict(m=49, dt=0.01, delta=0.2, save_dt=0.1, rtol=1e-4, atol=1e-5, dt_max=0.1,
+                    dt_min=1e-6)
+    tags = {rs.numerics_tag(dict(adaptive, fixed_step=True), steady, tack),
+            rs.numerics_tag(dict(adaptive, fixed_step=False), steady, tack),
+            rs.numerics_tag(dict(adaptive, rtol=1e-5), steady, tack),
+            rs.numerics_tag(dict(adaptive, dt_max=0.05), steady, tack)}
+    assert len(tags) == 4
 
 
 @pytest.mark.parametrize("spec,message", [
@@ -380,7 +391,10 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     for line in steady + tack:
         assert "NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1" in line
         num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
-        assert f"--m {num['m']} --dt {num['dt']:g} --delta {num['delta']:g} --save-dt {num['save_dt']:g}" in line
+        assert (f"--m {num['m']} --delta {num['delta']:g} --save-dt {num['save_dt']:g} "
+                f"--shedding {num['shedding']} --rtol {num['rtol']:g} --atol {num['atol']:g} "
+                f"--dt-max {num['dt_max']:g} --dt-min {num['dt_min']:g}") in line
+        assert "--fixed-step" not in line and "--dt " not in line
     assert all(("--bump 0.001" in line) == ("--A 0 " in line) for line in steady)
     assert sum("--bump" in line for line in steady) == 11
     for line in tack:

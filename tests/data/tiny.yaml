@@ -5,6 +5,7 @@ results_dir: results_tiny
 
 numerics:
   m: 13
+  fixed_step: true
   dt: 0.05
   delta: 0.2
   save_dt: 0.5

@@ -38,7 +38,12 @@ def fmt(x):
 def numerics_tag(numerics, steady, tack):
     """Folder name that fixes everything a run depends on besides its parameters."""
     tf_steady = "default" if steady.get("tf") is None else fmt(steady["tf"])
-    return (f"m{int(numerics['m'])}_dt{fmt(numerics['dt'])}_delta{fmt(numerics['delta'])}"
+    if numerics.get("fixed_step", False):
+        steps = f"dt{fmt(numerics['dt'])}"
+    else:
+        steps = (f"rtol{fmt(numerics['rtol'])}_atol{fmt(numerics['atol'])}"
+                 f"_dtmax{fmt(numerics['dt_max'])}_dtmin{fmt(numerics['dt_min'])}")
+    return (f"m{int(numerics['m'])}_{steps}_delta{fmt(numerics['delta'])}"
             f"_save{fmt(numerics['save_dt'])}_steadytf{tf_steady}_bump{fmt(steady['bump'])}"
             f"_ti{fmt(tack['t_i'])}_tf{fmt(tack['t_f'])}"
             + ("" if numerics.get("shedding", "point") == "point" else f"_shed{numerics['shedding']}"))

@@ -221,11 +221,12 @@ def get_movie_input(wildcards):
 
 def numerics_args():
     n = config["numerics"]
-    args = [f"--m {int(n['m'])}", f"--dt {rs.fmt(n['dt'])}", f"--delta {rs.fmt(n['delta'])}",
-            f"--save-dt {rs.fmt(n['save_dt'])}"]
-    # only when not the default, so that existing runs keep their recorded command
-    if n.get("shedding", "point") != "point":
-        args.append(f"--shedding {n['shedding']}")
+    args = [f"--m {int(n['m'])}", f"--delta {rs.fmt(n['delta'])}",
+            f"--save-dt {rs.fmt(n['save_dt'])}", f"--shedding {n['shedding']}"]
+    if n["fixed_step"]:
+        args += ["--fixed-step", f"--dt {rs.fmt(n['dt'])}"]
+    else:
+        args += [f"--{k.replace('_', '-')} {rs.fmt(n[k])}" for k in ("rtol", "atol", "dt_max", "dt_min")]
     return args
 
 

@@ -90,14 +90,21 @@ properties:
   numerics:
     type: object
     additionalProperties: false
-    required: [m, dt, delta, save_dt]
+    required: [m, delta, save_dt]
     description: numerical resolution, passed to every solver run
+    if: {properties: {fixed_step: {const: true}}, required: [fixed_step]}
+    then: {required: [dt]}
     properties:
       m: {type: integer, minimum: 5, maximum: 1025, description: Chebyshev-Lobatto nodes}
-      dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: time step}
+      fixed_step: {type: boolean, default: false, description: "constant steps dt (true) or error-controlled steps (false, docs/convergence.md)"}
+      dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: the constant time step of fixed_step runs}
+      rtol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-4, description: relative local-error tolerance of adaptive steps}
+      atol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-5, description: absolute local-error tolerance of adaptive steps (half-chords)}
+      dt_max: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1, description: largest adaptive step}
+      dt_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: smallest adaptive step; a run that needs a smaller one ends failed}
       delta: {type: number, exclusiveMinimum: 0, maximum: 2, description: blob radius of the free sheet}
       save_dt: {type: number, exclusiveMinimum: 0, maximum: 100, description: saving interval (a multiple of dt)}
-      shedding: {type: string, enum: [point, segment], default: point, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model> unless it is point"}
+      shedding: {type: string, enum: [point, segment], default: segment, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model> unless it is point"}
   steady:
     type: object
     additionalProperties: false

@@ -1,0 +1,185 @@
+"""Work-precision study of the time integration: error against wall time on one core.
+
+Methods: fixed-step point shedding, fixed-step segment shedding (dt = 0.02 ... 0.0025) and
+adaptive steps (segment shedding) at several tolerances rtol (atol = rtol / 10). Cases:
+
+  (a) Wagner: impulsive start of a flat plate at A = 2 deg; error = max over t = 2, 5, 10, 20
+      of |L / (2 pi sin A) / Phi(t) - 1| (exact Phi(t) from Theodorsen's function);
+  (b) non-flipping tack R3 = 10, T0 = 0.1, A = 5, R1 = 1, tack_time = 10, xi = 0, t_f = 500;
+      error = max relative error of y_dist, final y_defl and final lift;
+  (c) marginal snap-through R3 = 10, T0 = 1, A = 10, R1 = 1, tack_time = 10, xi = 0,
+      t_f = 60; error = relative error of the flip time t_cross (first downward zero of
+      y_mid after t = 15);
+  (d) heavy oscillating membrane R1 = 100, R3 = 10, T0 = 1, A = 5, tack_time = 80, xi = 0.2,
+      t_f = 500; error = max relative error of y_dist and final lift;
+  (e) a physics failure, R1 = 100, R3 = 10, T0 = 0.01, A = 20, tack_time = 10, xi = -0.2,
+      t_f = 500: status and the time reached.
+
+The reference of (b)-(e) is a fixed-step segment run at dt = 0.00125 for (c) and 0.0025 for the
+cases to t_f = 500 (the finest affordable there); its own uncertainty is estimated by the
+difference to the run at twice its step (printed). Every run starts from the same steady
+shape (computed once at the default numerics). Writes docs/work_precision.png and prints
+markdown tables (docs/convergence.md).
+
+    python benchmarks/work_precision.py [--cases abcde] [--quick]
+"""
+import argparse
+import os
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _machine import print_machine  # noqa: E402
+
+from solver import chebyshev as ch  # noqa: E402
+from solver import diagnostics as dg  # noqa: E402
+from solver.api import simulate_steady, simulate_tack  # noqa: E402
+from solver.numerics import Numerics  # noqa: E402
+from solver.runner import run, stack  # noqa: E402
+from solver.simulation import Simulation  # noqa: E402
+
+WAGNER = {2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
+TACKS = {
+    "b": dict(R3=10.0, T0=0.1, A=5.0, R1=1.0, tack_time=10.0, xi=0.0, tf=500.0),
+    "c": dict(R3=10.0, T0=1.0, A=10.0, R1=1.0, tack_time=10.0, xi=0.0, tf=60.0),
+    "d": dict(R3=10.0, T0=1.0, A=5.0, R1=100.0, tack_time=80.0, xi=0.2, tf=500.0),
+    "e": dict(R3=10.0, T0=0.01, A=20.0, R1=100.0, tack_time=10.0, xi=-0.2, tf=500.0),
+}
+TITLES = {"a": "(a) Wagner", "b": "(b) non-flipping tack", "c": "(c) marginal snap-through",
+          "d": "(d) heavy membrane R1 = 100", "e": "(e) physics failure"}
+DT_REF = {"b": 0.0025, "c": 0.00125, "d": 0.0025, "e": 0.0025}
+
+
+def fixed(dt, shedding, **kw):
+    return Numerics(fixed_step=True, dt=dt, shedding=shedding, **kw)
+
+
+def methods(quick):
+    dts = (0.02, 0.01) if quick else (0.02, 0.01, 0.005)
+    rtols = (1e-3, 1e-4) if quick else (1e-2, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5)
+    out = [("fixed point", f"dt={dt:g}", fixed(dt, "point")) for dt in dts]
+    out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment")) for dt in dts]
+    out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r)) for r in rtols]
+    return out
+
+
+def reference_numerics(dt):
+    return fixed(dt, "segment")
+
+
+def wagner(num, A_deg=2.0, t_end=20.0):
+    A = np.deg2rad(A_deg)
+    Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * A)
+    sim = Simulation(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
+    t0 = time.perf_counter()
+    frames, status, _ = run(sim, t_end, num.save_dt, progress=False)
+    wall = time.perf_counter() - t0
+    S = stack(frames)
+    phi = S["lift"] / (2 * np.pi * np.sin(A))
+    err = max(abs(np.interp(t, S["t"], phi) / WAGNER[t] - 1) for t in WAGNER)
+    return dict(wall=wall, err=err, steps=sim.n_steps, status=status)
+
+
+def flip_time(t, ym, after=15.0):
+    i = np.nonzero((ym[:-1] > 0) & (ym[1:] <= 0) & (t[:-1] > after))[0]
+    if i.size == 0:
+        return np.nan
+    k = i[0]
+    return t[k] + (t[k + 1] - t[k]) * ym[k] / (ym[k] - ym[k + 1])
+
+
+def tack(case, num, steady):
+    p = TACKS[case]
+    t0 = time.perf_counter()
+    r = simulate_tack(steady, R1=p["R1"], tack_time=p["tack_time"], xi=p["xi"], tf=p["tf"],
+                      numerics=num, progress=False)
+    wall = time.perf_counter() - t0
+    S = r.series
+    t, x, y = S["t"], S["x"], S["y"]
+    q = dict(wall=wall, steps=r.attrs["n_steps"], status=r.attrs["status"],
+             t_reached=r.attrs["t_reached"], lift=S["lift"][-1],
+             y_defl=dg.y_defl(x[-1], y[-1]), t_cross=flip_time(t, dg.y_mid(y)))
+    q["y_dist"] = dg.y_dist(t, x, y) if r.attrs["status"] == "completed" else np.nan
+    return q
+
+
+def error(case, q, ref):
+    rel = lambda k: abs(q[k] / ref[k] - 1)  # noqa: E731
+    if case == "b":
+        return max(rel("y_dist"), rel("y_defl"), rel("lift"))
+    if case == "c":
+        return rel("t_cross")
+    if case == "d":
+        return max(rel("y_dist"), rel("lift"))
+    return abs(q["t_reached"] - ref["t_reached"]) / ref["t_reached"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cases", default="abcde", help="which cases to run (default abcde)")
+    ap.add_argument("--quick", action="store_true", help="fewer methods, for a smoke test")
+    ap.add_argument("--plot", default="docs/work_precision.png", help="output figure")
+    args = ap.parse_args()
+    print_machine()
+    results = {}
+    for case in args.cases:
+        print(f"\n### {TITLES[case]}\n", flush=True)
+        rows = []
+        if case == "a":
+            for kind, label, num in methods(args.quick):
+                q = wagner(num)
+                rows.append((kind, label, q["wall"], q["err"], q))
+        else:
+            p = TACKS[case]
+            steady = simulate_steady(p["R3"], p["T0"], p["A"], progress=False)
+            dt_ref = DT_REF[case]
+            ref = tack(case, reference_numerics(dt_ref), steady)
+            ref2 = tack(case, reference_numerics(2 * dt_ref), steady)
+            print(f"reference dt = {dt_ref:g}: wall {ref['wall']:.1f} s, status {ref['status']}, "
+                  f"t_reached {ref['t_reached']:.2f}, y_dist {ref['y_dist']:.6g}, t_cross "
+                  f"{ref['t_cross']:.4f}, lift(t_f) {ref['lift']:.6g}; its uncertainty "
+                  f"(difference to dt = {2 * dt_ref:g}): {error(case, ref2, ref):.2e}\n",
+                  flush=True)
+            for kind, label, num in methods(args.quick):
+                q = tack(case, num, steady)
+                rows.append((kind, label, q["wall"], error(case, q, ref), q))
+        print("| method | setting | wall s | steps | error | status |")
+        print("|---|---|---|---|---|---|")
+        for kind, label, wall, err, q in rows:
+            print(f"| {kind} | {label} | {wall:.2f} | {q['steps']} | {err:.2e} | {q['status']} |",
+                  flush=True)
+        results[case] = rows
+    plot(results, args.plot)
+
+
+def plot(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cases = [c for c in results if c != "e"]
+    fig, axes = plt.subplots(1, len(cases), figsize=(3.6 * len(cases), 3.4), squeeze=False)
+    style = {"fixed point": "o-", "fixed segment": "s-", "adaptive": "^-"}
+    for ax, case in zip(axes[0], cases):
+        for kind, mk in style.items():
+            pts = [(w, max(e, 1e-8)) for k, _, w, e, _ in results[case] if k == kind]
+            if pts:
+                w, e = zip(*pts)
+                ax.loglog(w, e, mk, label=kind, ms=4)
+        ax.set_title(TITLES[case], fontsize=9)
+        ax.set_xlabel("wall time (s, one core)")
+        ax.grid(True, which="both", lw=0.3)
+    axes[0][0].set_ylabel("relative error")
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    fig.savefig(path, dpi=120)
+    print(f"\nwrote {path}")
+
+
+if __name__ == "__main__":
+    main()
