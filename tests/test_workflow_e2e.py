@@ -1,6 +1,5 @@
-"""End-to-end run of the tiny preset (tests/data/tiny.yaml): solver runs -> tables (-> table 1,
-a figure and a movie where those modules exist) -> report. Needs the solver CLI (issue 2)."""
-import importlib
+"""End-to-end run of the tiny preset (tests/data/tiny.yaml): solver runs -> tables -> Table I,
+a figure and a movie -> report."""
 import subprocess
 import sys
 from pathlib import Path
@@ -12,19 +11,6 @@ REPO = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 
-def _solver_cli_works():
-    proc = subprocess.run([sys.executable, "-m", "solver", "--help"], cwd=REPO,
-                          capture_output=True, text=True)
-    return proc.returncode == 0
-
-
-def _has(module, function):
-    try:
-        return callable(getattr(importlib.import_module(module), function, None))
-    except Exception:
-        return False
-
-
 def snakemake(*args, results):
     cmd = [sys.executable, "-m", "snakemake", "--nolock", *args,
            "--configfile", "tests/data/tiny.yaml", "--config", f"results_dir={results}"]
@@ -33,17 +19,9 @@ def snakemake(*args, results):
     return proc.stdout + proc.stderr
 
 
-@pytest.mark.skipif(not _solver_cli_works(),
-                    reason="`python3 -m solver --help` fails: the solver CLI (issue 2) is missing")
 def test_tiny_preset_end_to_end(tmp_path):
     res = tmp_path / "results"
-    targets = [f"{res}/tables/runs.csv", f"{res}/tables/steady.csv"]
-    if _has("figures.table1", "make"):
-        targets.append("table1")
-    if _has("figures.fig07_examples", "make"):
-        targets.append("fig07")
-    if _has("figures.movies", "make_movie"):
-        targets.append("movies")
+    targets = [f"{res}/tables/runs.csv", f"{res}/tables/steady.csv", "table1", "fig07", "movies"]
     snakemake("-j2", *targets, results=res)
 
     runs = pd.read_csv(res / "tables" / "runs.csv")
@@ -63,9 +41,8 @@ def test_tiny_preset_end_to_end(tmp_path):
     bench = list((res / "benchmarks" / "runs").rglob("*.tsv"))
     assert len(logs) == 5 and len(bench) == 5
     assert "Nothing to be done" in snakemake("-n", *targets, results=res)
-    if "fig07" in targets:
-        assert (res / "figures" / "fig07.png").stat().st_size > 0
-        assert (res / "figures" / "fig07.pdf").stat().st_size > 0
+    assert (res / "figures" / "fig07.png").stat().st_size > 0
+    assert (res / "figures" / "fig07.pdf").stat().st_size > 0
 
     report = tmp_path / "report.html"
     snakemake("--report", str(report), *targets, results=res)

@@ -50,13 +50,6 @@ FAKES = {
 }
 
 
-def _solver_cli_works():
-    return subprocess.run([sys.executable, "-m", "solver", "--help"], cwd=REPO,
-                          capture_output=True).returncode == 0
-
-
-@pytest.mark.skipif(not _solver_cli_works(),
-                    reason="`python3 -m solver --help` fails: the solver CLI (issue 2) is missing")
 def test_slurm_profile_submits_one_job_per_run(tmp_path):
     bin_dir, state, res = tmp_path / "bin", tmp_path / "state", tmp_path / "results"
     bin_dir.mkdir()
