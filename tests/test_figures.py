@@ -178,8 +178,7 @@ def _inputs(name, d):
 
 
 SPEC = yaml.safe_load((ROOT / "config" / "figures.yaml").read_text())
-FIGURES = [f"fig{n:02d}" for n in range(1, 19)
-           if (ROOT / "figures" / f"{SPEC[f'fig{n:02d}']['module']}.py").exists()]
+FIGURES = [f"fig{n:02d}" for n in range(1, 19)]
 
 
 # Number of axes of each figure (panels, colour bar): exact, or a minimum ('>=').
@@ -284,7 +283,6 @@ def test_paper_check_without_tables(tmp_path):
 
 
 def test_movie(data, tmp_path):
-    pytest.importorskip("imageio_ffmpeg")
     from figures import movies
     out = movies.make_movie(data / "flip.h5", tmp_path / "m.mp4", max_frames=12)
     assert Path(out).stat().st_size > 1000
