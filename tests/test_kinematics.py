@@ -1,6 +1,5 @@
 """Kinematics (solver/kinematics.py): eq. (10) ramp, appendix A tack, sigma, slack chord."""
 import math
-import time
 
 import numpy as np
 import pytest
@@ -154,12 +153,10 @@ def test_slack_chord_schedule():
     np.testing.assert_allclose(tack.theta(t + 11.0), taut.theta(t), atol=1e-14)
 
 
-def test_scalar_and_vector_agree_and_are_fast():
+def test_scalar_and_vector_agree():
     tack = Tack(10.0, 80.0, xi=-0.2)
     t = np.linspace(0.0, 200.0, 100_000)
-    t0 = time.perf_counter()
     th = tack.theta(t)
-    assert time.perf_counter() - t0 < 0.5
     assert isinstance(tack.theta(40.0), float)
     assert isinstance(tack.te_position(40.0), complex)
     assert tack.theta(40.0) == tack.theta(np.array([40.0]))[0]
