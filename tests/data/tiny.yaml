@@ -1,4 +1,4 @@
-# Tiny preset for the end-to-end test (tests/test_workflow_e2e.py): two steady shapes,
+# Tiny preset for the end-to-end test (tests/test_workflow_e2e.py): one steady shape,
 # two tack runs, one overshoot and one slack run, at a resolution that only checks plumbing.
 preset: tiny
 results_dir: results_tiny
