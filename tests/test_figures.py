@@ -1,4 +1,5 @@
-"""Every figure module runs on small synthetic results and writes a non-empty PNG + PDF.
+"""Every figure module runs on small synthetic results, writes a non-empty PNG + PDF, and
+plots the numbers of the files and tables it reads (lines, markers and maps read back).
 
 The synthetic HDF5 files follow docs/hdf5.md (m = 17, nt ~ 60): a steady single hump at
 -A, a tack that flips (y -> -y(alpha,t0) after the tack), one that does not, a short
@@ -6,6 +7,7 @@ failed run, and a slack run. The tables are hand-made CSVs with the columns of r
 and steady.csv. The figures read parameters from the file attributes, so one set of
 files serves every panel of every figure.
 """
+import functools
 import importlib
 import math
 from pathlib import Path
@@ -286,3 +288,271 @@ def test_movie(data, tmp_path):
     from figures import movies
     out = movies.make_movie(data / "flip.h5", tmp_path / "m.mp4", max_frames=12)
     assert Path(out).stat().st_size > 1000
+
+
+# --- plotted data ------------------------------------------------------------------------
+# Each figure is drawn on the synthetic files and its artists are read back: the lines,
+# markers and y(alpha,t) maps must hold the numbers of the result files and tables they
+# come from. fig01 is a drawn schematic with no data, so it has no entry here.
+
+def _drawn(name, data, monkeypatch):
+    """(Figure, inputs, tables) of figure `name` drawn on the synthetic files (not saved)."""
+    from figures import style
+    spec, inputs, tables = _inputs(name, data)
+    figs = []
+    monkeypatch.setattr(style, "save", lambda fig, out: (figs.append(fig), Path(out))[1])
+    importlib.import_module(f"figures.{spec['module']}").make(inputs, tables, "unused.png")
+    assert len(figs) == 1
+    return figs[0], inputs, tables
+
+
+@functools.lru_cache(maxsize=None)
+def _load(path):
+    from solver.io import load
+    return load(path)
+
+
+@functools.lru_cache(maxsize=None)
+def _summary(path):
+    from solver.diagnostics import summarize
+    return summarize(_load(path))
+
+
+def _labelled(fig, label):
+    """The axes that carries the panel label `label`, e.g. '(a1)'."""
+    hits = [ax for ax in fig.axes if any(t.get_text() == label for t in ax.texts)]
+    assert len(hits) == 1, f"{len(hits)} axes labelled {label}"
+    return hits[0]
+
+
+def _xy(ax):
+    return [ln.get_xydata() for ln in ax.get_lines()]
+
+
+def _has_line(ax, x, y, rtol=0.0, atol=0.0):
+    """Some line of `ax` has exactly the points (x, y) (NaNs in the same places)."""
+    want = np.column_stack([np.asarray(x, float).ravel(), np.asarray(y, float).ravel()])
+    for xy in _xy(ax):
+        if xy.shape == want.shape and np.allclose(xy, want, rtol=rtol, atol=atol,
+                                                  equal_nan=True):
+            return
+    raise AssertionError(f"no line with the {want.shape[0]} expected points among "
+                         f"{len(ax.get_lines())} lines")
+
+
+def _offsets(ax, x, y):
+    """Offsets c of the lines of `ax` drawn as (x[k], y[k] + c) for a saved step k."""
+    out = []
+    for xy in _xy(ax):
+        for k in range(x.shape[0]):
+            if xy.shape[0] == x.shape[1] and np.array_equal(xy[:, 0], x[k]):
+                c = xy[:, 1] - y[k]
+                if np.allclose(c, c[0], rtol=0, atol=1e-12):
+                    out.append((k, c[0]))
+                    break
+    return out
+
+
+def _window(t, lo, hi):
+    return (t >= lo - 1e-12) & (t <= hi + 1e-12)
+
+
+def _check_map(ax, path, t_range=None):
+    """The one y(alpha,t) map of `ax` is y of the file over consecutive saved steps (over
+    exactly the steps in t_range when given), alpha vertical and t horizontal."""
+    from matplotlib.collections import QuadMesh
+    res = _load(path)
+    t, y = np.asarray(res.series["t"]), np.asarray(res.series["y"])
+    (qm,) = [c for c in ax.collections if isinstance(c, QuadMesh)]
+    xy = qm.get_coordinates()
+    tm, am = xy[0, :, 0], xy[:, 0, 1]
+    np.testing.assert_array_equal(am, res.alpha)
+    k0 = int(np.searchsorted(t, tm[0]))
+    steps = np.arange(k0, k0 + tm.size)
+    if t_range is not None:
+        steps = np.nonzero(_window(t, *t_range))[0]
+    np.testing.assert_array_equal(tm, t[steps])
+    np.testing.assert_array_equal(np.ma.getdata(qm.get_array()), y[steps].T)
+
+
+def _cheb_value(y, a0):
+    """y(a0) of every row by the degree m-1 polynomial through the Lobatto nodes."""
+    a = chebyshev.nodes(y.shape[1])
+    return np.array([np.polynomial.Chebyshev.fit(a, row, y.shape[1] - 1)(a0) for row in y])
+
+
+def test_fig02_plots_the_last_shape_and_the_saved_wake(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig02", data, monkeypatch)
+    res = _load(inputs["shape"][0])
+    x, y = res.series["x"][-1], res.series["y"][-1]
+    ax = fig.axes[0]
+    _has_line(ax, x, y)
+    wx, wy = np.asarray(res.wake["x"]), np.asarray(res.wake["y"])
+    keep = wx < x[-1] + 4.0
+    order = np.argsort(wx[keep])
+    _has_line(ax, np.r_[x[-1], wx[keep][order]], np.r_[y[-1], wy[keep][order]])
+
+
+def test_fig03_plots_theta_of_the_tack_and_the_spline_targets(data, monkeypatch):
+    from solver.kinematics import Tack, spline_targets
+    fig, _, _ = _drawn("fig03", data, monkeypatch)
+    t = np.linspace(0.0, 20.0, 1201)
+    that = np.linspace(-0.05, 1.05, 1101)
+    for xi in (-0.2, 0.0, 0.2):
+        k = Tack(10.0, 10.0, xi=xi, t_i=5.0)
+        _has_line(fig.axes[0], t, np.degrees(k.theta(t)))
+        _has_line(fig.axes[2], that, k.theta_hat(that))
+        _has_line(fig.axes[2], *spline_targets(xi, 0.0)[:2])
+    for sigma in (0.1, 0.3, 0.5):
+        _has_line(fig.axes[1], t, np.degrees(Tack(10.0, 10.0, xi=0.2, sigma=sigma,
+                                                  t_i=5.0).theta(t)))
+
+
+def test_fig04_plots_y_defl_of_each_steady_run_against_T0(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig04", data, monkeypatch)
+    for key in ("A0", "A1", "A2", "A5"):
+        pts = sorted((_load(p).attrs["T0"], _summary(p)["y_defl"]) for p in inputs[key])
+        _has_line(fig.axes[0], *np.array(pts).T)
+
+
+def test_fig05_plots_each_pressure_jump_clipped_and_stacked(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig05", data, monkeypatch)
+    for j, A in enumerate((5, 10, 20)):
+        paths = sorted(inputs[f"R3_10_A{A}"], key=lambda p: _load(p).attrs["T0"])
+        ax = fig.axes[6 + j]                     # (c): [p] at R3 = 10, one column per A
+        for k, p in enumerate(paths):
+            res = _load(p)
+            _has_line(ax, res.alpha, np.clip(res.series["p"][-1], -6.5, None) - 7.0 * k)
+        res = [_load(p) for p in paths]
+        x = np.array([r.series["x"][-1] for r in res])
+        y = np.array([r.series["y"][-1] for r in res])
+        off = _offsets(fig.axes[j], x, y)        # (a): the shapes, stacked downward by T0
+        assert [k for k, _ in off] == list(range(len(res)))
+        assert np.all(np.diff([c for _, c in off]) < 0)
+
+
+def test_fig06_plots_steady_lift_and_the_not_flipped_runs_of_the_table(data, monkeypatch):
+    fig, inputs, tables = _drawn("fig06", data, monkeypatch)
+    ax, axk = fig.axes[0], fig.axes[2]           # (a) and (c): R3 = 10
+    df = pd.read_csv(tables["runs"])
+    dnf = df[(df["flip"] == "not_flipped") & (df["R3"] == 10) & (df["t_reached"] >= 150)]
+    assert len(dnf) > 0
+    for A in (5, 10, 20):
+        s = sorted((_load(p).attrs["T0"], _summary(p)["lift"], _summary(p)["lift_noLES"],
+                    _summary(p)["kappa_bar"]) for p in inputs[f"R3_10_A{A}"])
+        T0, L, L0, kap = np.array(s).T
+        _has_line(ax, T0, L)
+        _has_line(ax, T0, L0)
+        _has_line(axk, kap, L)
+        d = dnf[dnf["A"] == A]
+        if len(d):                               # A = 20 always flips in runs_table
+            _has_line(ax, d["T0"], d["lift"])
+            _has_line(ax, d["T0"], d["lift_noLES"])
+
+
+def test_fig07_maps_and_snapshots_are_the_runs(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig07", data, monkeypatch)
+    for key in "abcde":
+        path = inputs[key][0]
+        _check_map(_labelled(fig, f"({key}1)"), path, (2.0, 100.0))
+        res = _load(path)
+        ax = _labelled(fig, f"({key})")
+        off = _offsets(ax, res.series["x"], res.series["y"])
+        assert len(off) > 1 and len(off) == len(ax.get_lines())
+        assert np.all(np.diff([c for _, c in off]) < 0)       # later snapshots lower down
+
+
+def test_fig08_ranking_is_y_dist_of_the_usable_runs_in_descending_order(data, monkeypatch):
+    fig, inputs, tables = _drawn("fig08", data, monkeypatch)
+    df = pd.read_csv(tables["runs"])
+    yd = df.loc[(df["t_reached"] >= 150) & (df["y_dist"] > 0), "y_dist"].to_numpy()
+    pts = np.vstack([ln.get_xydata() for ln in fig.axes[0].get_lines()
+                     if ln.get_marker() == "."])
+    pts = pts[np.argsort(pts[:, 0])]
+    np.testing.assert_array_equal(pts[:, 0], np.arange(1, yd.size + 1))
+    np.testing.assert_array_equal(pts[:, 1], np.sort(yd)[::-1])
+    res = _load(inputs["A"][0])                  # group A: final shape and the mirror image
+    x, y = res.series["x"], res.series["y"]
+    _has_line(fig.axes[1], x[-1], y[-1])
+    _has_line(fig.axes[1], x[0], -y[0])
+
+
+def test_fig09_maps_and_final_shapes_are_the_runs(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig09", data, monkeypatch)
+    ax = _labelled(fig, "(a)")
+    i = fig.axes.index(ax)
+    for j, (path, t_range) in enumerate(zip(inputs["a"], ((2, 70), (2, 70), (2, 250)))):
+        _check_map(fig.axes[i + j], path, t_range)
+        res = _load(path)
+        x, y = res.series["x"], res.series["y"]
+        _has_line(fig.axes[i + 3 + j], x[-1], y[-1])
+        _has_line(fig.axes[i + 3 + j], x[0], -y[0])
+
+
+def test_fig10_plots_the_final_shape_of_each_run(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig10", data, monkeypatch)
+    for k, path in enumerate(inputs["a"]):
+        res = _load(path)
+        x, y = res.series["x"], res.series["y"]
+        _has_line(fig.axes[k], x[-1], y[-1])
+        assert len(_offsets(fig.axes[k], x, y)) == len(fig.axes[k].get_lines())
+
+
+@pytest.mark.parametrize("name,a0,t_range", [("fig11", -0.5, (0, 350)), ("fig12", 0.0, (0, 250)),
+                                             ("fig13", 0.0, (0, 200)), ("fig15", 0.0, (2, 70))])
+def test_effect_figures_plot_y_at_alpha_of_each_run(name, a0, t_range, data, monkeypatch):
+    fig, inputs, _ = _drawn(name, data, monkeypatch)
+    ax = _labelled(fig, "(a1)")
+    first = fig.axes.index(_labelled(fig, "(a)"))
+    for j, path in enumerate(inputs["a"]):
+        res = _load(path)
+        t = np.asarray(res.series["t"])
+        keep = _window(t, *t_range)
+        _has_line(ax, t[keep], _cheb_value(np.asarray(res.series["y"]), a0)[keep],
+                  rtol=1e-12, atol=1e-13)
+        _check_map(fig.axes[first + j], path, t_range)
+
+
+def test_fig14_maps_and_numbered_snapshots_are_the_runs(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig14", data, monkeypatch)
+    first = fig.axes.index(_labelled(fig, "(a)"))
+    for j, path in enumerate(inputs["a"]):
+        _check_map(fig.axes[first + j], path, (2.0, 70.0))
+    res = _load(inputs["a"][2])                  # snapshot sequence 3: R1 = 0.01, sigma = 0.4
+    ax = next(ax for ax in fig.axes if any(t.get_text().startswith("3. ") for t in ax.texts))
+    off = _offsets(ax, res.series["x"], res.series["y"])
+    assert len(off) > 1 and len(off) == len(ax.get_lines())
+
+
+def test_fig16_maps_and_snapshots_are_the_runs(data, monkeypatch):
+    fig, inputs, _ = _drawn("fig16", data, monkeypatch)
+    path = inputs["a"][0]
+    _check_map(_labelled(fig, "(a1)"), path)
+    res = _load(path)
+    ax = _labelled(fig, "(a)")
+    off = _offsets(ax, res.series["x"], res.series["y"])
+    assert len(off) > 1 and len(off) == len(ax.get_lines())
+
+
+def test_fig17_plots_the_spline_and_its_targets(data, monkeypatch):
+    from solver.kinematics import Tack, spline_targets
+    fig, _, _ = _drawn("fig17", data, monkeypatch)
+    that = np.linspace(-0.03, 1.03, 2121)
+    for xi in (-0.2, 0.0, 0.2):
+        k = Tack(10.0, 1.0, xi=xi, t_i=0.0)
+        _has_line(fig.axes[0], that, k.theta_hat_B(that))
+        _has_line(fig.axes[0], that, k.theta_hat(that))
+        _has_line(fig.axes[0], *spline_targets(xi, 0.0)[:2])
+    for sigma in (0.1, 0.3, 0.5):
+        _has_line(fig.axes[3], *spline_targets(0.2, sigma)[:2])
+
+
+def test_fig18_plots_membrane_lift_and_the_arc_lift_at_its_kappa_bar(data, monkeypatch):
+    from solver.diagnostics import arc_lift
+    fig, inputs, _ = _drawn("fig18", data, monkeypatch)
+    for A in (5, 10, 20):
+        s = sorted((_load(p).attrs["T0"], _summary(p)["lift"], _summary(p)["kappa_bar"])
+                   for p in inputs[f"R3_10_A{A}"])
+        T0, L, kap = np.array(s).T
+        _has_line(fig.axes[0], T0, L)
+        _has_line(fig.axes[0], T0, [arc_lift(k, A) for k in kap])
