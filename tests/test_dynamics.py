@@ -50,6 +50,7 @@ def test_wagner_error_shrinks_with_time_step():
     assert errs[2] < 0.6 * errs[0] and errs[0] < 0.01
 
 
+@pytest.mark.slow
 def test_non_flipping_tack_is_converged_in_dt_at_the_default():
     """docs/convergence.md: the group-B tack (R3 = 10, T0 = 0.1, A = 5 deg, R1 = 1,
     tack_time = 10) changes by < 0.5 % over its whole history when dt is halved from the

@@ -189,6 +189,7 @@ N_AXES = {"fig01": 2, "fig02": 1, "fig03": 4, "fig04": ">=2", "fig05": 12, "fig0
           "fig13": 31, "fig14": 23, "fig15": 13, "fig16": 17, "fig17": 4, "fig18": ">=8"}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", FIGURES)
 def test_figure_renders(name, data, tmp_path, monkeypatch):
     """Every figure on synthetic runs; every other panel has only its first run (the quick

@@ -21,6 +21,7 @@ from solver import __version__
 from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow
 STEADY = ["steady", "--R3", "10", "--T0", "1", "--A", "5", "--m", "13", "--dt", "0.05",
           "--tf", "5", "--quiet"]
 TACK = ["tack", "--R1", "1", "--tack-time", "2", "--xi", "0.1", "--sigma", "0.2", "--tf", "8",

@@ -83,6 +83,7 @@ def test_every_attribute_is_declared_state_or_rebuilt(steady_file):
     assert set(vars(a)) == set(declared)
 
 
+@pytest.mark.slow
 def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path):
     tf = 400.0
     ref = tmp_path / "ref.h5"

@@ -92,12 +92,14 @@ def files_by_rule(files, rule):
 # ---------------------------------------------------------------- DAG shape
 
 
+@pytest.mark.slow
 def test_paper_sweep_is_540_runs_from_18_shapes(tmp_path):
     counts = job_counts("sweep", tmp_path=tmp_path)
     assert counts["tack_run"] == 540
     assert counts["steady_run"] == 18
 
 
+@pytest.mark.slow
 def test_paper_sweep_parameters_are_the_papers(tmp_path):
     files = dag_files("sweep", tmp_path=tmp_path)
     runs = [dict(k) for k in files_by_rule(files, "tack_run")]
@@ -112,6 +114,7 @@ def test_paper_sweep_parameters_are_the_papers(tmp_path):
         itertools.product([10.0, 100.0], [0.01, 0.1, 1.0], [5.0, 10.0, 20.0]))
 
 
+@pytest.mark.slow
 def test_paper_all_builds_each_run_once(tmp_path):
     counts = job_counts("all", tmp_path=tmp_path)
     # 540 sweep + 12 overshoot (fig. 14, sigma > 0) + 6 (fig. 15) + 8 slack (C = 1.9, 1.5)
@@ -124,6 +127,7 @@ def test_paper_all_builds_each_run_once(tmp_path):
         assert counts[rule] == 1
 
 
+@pytest.mark.slow
 def test_paper_figure_runs_are_preset_runs(tmp_path):
     """No figure of the paper preset needs a run outside the sweep, overshoot and slack sets."""
     sets = files_by_rule(dag_files("sweep", tmp_path=tmp_path), "tack_run")
@@ -133,6 +137,7 @@ def test_paper_figure_runs_are_preset_runs(tmp_path):
     assert every == sets
 
 
+@pytest.mark.slow
 def test_overshoot_and_slack_sets(tmp_path):
     over = [dict(k) for k in files_by_rule(dag_files("overshoot", tmp_path=tmp_path), "tack_run")]
     assert len(over) == 16 + 8
@@ -154,6 +159,7 @@ def paper_sets(tmp_path_factory):
     return tack, steady
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fig", FIGURES)
 def test_figure_target_depends_on_its_runs(fig, tmp_path, paper_sets):
     files = dag_files(fig, tmp_path=tmp_path)
@@ -172,6 +178,7 @@ def test_figure_target_depends_on_its_runs(fig, tmp_path, paper_sets):
     assert ("steady_table" in rules) == ("steady" in tables)
 
 
+@pytest.mark.slow
 def test_quick_preset_same_dag_shape(tmp_path):
     paper = job_counts("all", tmp_path=tmp_path)
     quick = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
@@ -185,18 +192,21 @@ def test_quick_preset_same_dag_shape(tmp_path):
         assert steady <= files_by_rule(files, "steady_run")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("target", ["steady", "sweep", "overshoot", "slack", "tables", "figures",
                                     "table1", "movies"] + [f"fig{i:02d}" for i in range(1, 19)])
 def test_every_target_dry_runs(target, tmp_path):
     snakemake(target, "-n", "--configfile", "config/quick.yaml", "--quiet", "all", tmp_path=tmp_path)
 
 
+@pytest.mark.slow
 def test_slurm_profile_dry_runs(tmp_path):
     out = snakemake("-n", "--profile", "workflow/profiles/slurm", "sweep",
                     "--configfile", "config/quick.yaml", tmp_path=tmp_path)
     assert "tack_run" in out.stdout + out.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("preset", ["config/config.yaml", "config/quick.yaml"])
 def test_lint_is_clean(preset, tmp_path):
     out = snakemake("--lint", "--configfile", preset, tmp_path=tmp_path)
@@ -292,6 +302,7 @@ def _write_config(tmp_path, cfg):
     return str(path)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("cfg,message", [
     ({"numerics": {"m": "abc"}}, r"instance\['numerics'\]\['m'\]"),
     ({"numerics": {"resolution": 3}}, "'resolution' was unexpected"),
@@ -303,6 +314,7 @@ def test_snakemake_refuses_bad_config(cfg, message, tmp_path):
     assert re.search(message, out.stdout + out.stderr)
 
 
+@pytest.mark.slow
 def test_duplicate_grid_names_are_refused(tmp_path):
     grid = dict(PAPER["sweeps"][0])
     out = snakemake("-n", "--configfile", _write_config(tmp_path, {"sweeps": [grid, grid]}),
@@ -310,6 +322,7 @@ def test_duplicate_grid_names_are_refused(tmp_path):
     assert out.returncode != 0 and "used twice" in out.stdout + out.stderr
 
 
+@pytest.mark.slow
 def test_user_sweep_by_config_alone(tmp_path):
     mine = {"name": "mine", "R1": [0.5], "R3": [30], "T0": [0.2], "A": [7.5],
             "tack_time": [20], "xi": [0.1, -0.1], "sigma": [0.3]}
@@ -359,6 +372,7 @@ def test_bad_tack_spec(spec, message):
         rs.tack_spec(spec)
 
 
+@pytest.mark.slow
 def test_bad_figure_spec_names_the_panel(tmp_path):
     spec = {"fig07": {"module": "fig07_examples",
                       "panels": {"a": [{"kind": "tack", "R1": 1, "R3": 10, "T0": 0.1, "A": 5}]},
@@ -370,6 +384,7 @@ def test_bad_figure_spec_names_the_panel(tmp_path):
     assert "fig07 panel a" in out.stdout + out.stderr
 
 
+@pytest.mark.slow
 def test_run_commands_follow_the_cli_contract(tmp_path):
     """Shell commands of the run jobs: resolution flags, --bump only at A = 0, thread counts."""
     out = snakemake("fig04", "fig07", "-n", "-p", tmp_path=tmp_path).stdout
