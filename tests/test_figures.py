@@ -285,10 +285,25 @@ def test_paper_check_without_tables(tmp_path):
     assert rows and all(r["verdict"] == "untested" for r in rows)
 
 
-def test_movie(data, tmp_path):
+def test_movie(data, tmp_path, monkeypatch):
+    """The mp4 is written; its colour map is y(alpha,t) of the run and the last frame's
+    membrane is the last saved shape."""
+    import matplotlib.pyplot as plt
     from figures import movies
+    figs = []
+    subplots = plt.subplots
+    monkeypatch.setattr(plt, "subplots", lambda *a, **k: (figs.append(subplots(*a, **k)),
+                                                          figs[-1])[1])
     out = movies.make_movie(data / "flip.h5", tmp_path / "m.mp4", max_frames=12)
     assert Path(out).stat().st_size > 1000
+    res = _load(str(data / "flip.h5"))
+    x, y = np.asarray(res.series["x"]), np.asarray(res.series["y"])
+    fig, (ax, axm) = figs[0]
+    moving = ax.get_lines()[2]                   # after the initial shape and its mirror image
+    np.testing.assert_array_equal(moving.get_xydata(), np.column_stack([x[-1], y[-1]]))
+    (img,) = axm.get_images()
+    ref = np.array([_cheb_value(y, a) for a in np.linspace(-1, 1, 101)])
+    np.testing.assert_allclose(np.ma.getdata(img.get_array()), ref, rtol=0, atol=1e-12)
 
 
 # --- plotted data ------------------------------------------------------------------------
