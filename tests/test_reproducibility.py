@@ -30,6 +30,9 @@ NONDETERMINISTIC = {"wall_time"}
 
 
 def solver(args, cwd, env=None, timeout=300):
+    # run from outside the checkout, but on its `solver`, not on an installed copy
+    env = dict(os.environ if env is None else env)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")]))
     return subprocess.Popen([sys.executable, "-m", "solver", *args], cwd=cwd, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
