@@ -62,7 +62,7 @@ def test_reference_operators_are_the_solvers():
     ops = operators(M)
     np.testing.assert_allclose(ops.alpha, a, rtol=0, atol=1e-15)
     for mine, theirs in ((D, ops.D), (P, ops.P), (G, ops.G), (w, ops.wcheb), (top, ops.top)):
-        np.testing.assert_allclose(theirs, mine, rtol=0, atol=1e-11 * np.abs(mine).max())
+        np.testing.assert_allclose(theirs, mine, rtol=0, atol=1e-13 * np.abs(mine).max())
     np.testing.assert_allclose(ops.sq, np.sqrt(1 - a * a) * (np.abs(a) < 1), rtol=0, atol=1e-15)
 
 
