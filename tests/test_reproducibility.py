@@ -21,6 +21,7 @@ from solver import __version__
 from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow
 STEADY = ["steady", "--R3", "10", "--T0", "1", "--A", "5", "--m", "13", "--dt", "0.05",
           "--tf", "5", "--fixed-step", "--quiet"]
 TACK = ["tack", "--R1", "1", "--tack-time", "2", "--xi", "0.1", "--sigma", "0.2", "--tf", "8",
@@ -29,6 +30,9 @@ NONDETERMINISTIC = {"wall_time"}
 
 
 def solver(args, cwd, env=None, timeout=300):
+    # run from outside the checkout, but on its `solver`, not on an installed copy
+    env = dict(os.environ if env is None else env)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")]))
     return subprocess.Popen([sys.executable, "-m", "solver", *args], cwd=cwd, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 

@@ -84,6 +84,7 @@ def test_every_attribute_is_declared_state_or_rebuilt(steady_file):
     assert set(vars(a)) == set(declared)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fixed", [True, False], ids=["fixed", "adaptive"])
 def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path, fixed):
     """Also for adaptive steps: the controller's state is part of the checkpoint."""
