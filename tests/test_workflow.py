@@ -19,6 +19,7 @@ sys.path.insert(0, str(REPO / "workflow" / "lib"))
 import runspec as rs  # noqa: E402
 
 SCHEMA = REPO / "workflow" / "schemas" / "config.schema.yaml"
+FIGURE_SCHEMA = REPO / "workflow" / "schemas" / "figures.schema.yaml"
 PAPER = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
 QUICK = yaml.safe_load((REPO / "config" / "quick.yaml").read_text())
 FIGURE_SPEC = yaml.safe_load((REPO / "config" / "figures.yaml").read_text())
@@ -366,8 +367,88 @@ def test_bad_figure_spec_names_the_panel(tmp_path):
     (tmp_path / "figs.yaml").write_text(yaml.safe_dump(spec))
     out = snakemake("-n", "--configfile", _write_config(tmp_path, {"figures": {"spec": str(tmp_path / "figs.yaml")}}),
                     tmp_path=tmp_path, check=False)
+    text = out.stdout + out.stderr
     assert out.returncode != 0
-    assert "fig07 panel a" in out.stdout + out.stderr
+    assert f"figure spec {tmp_path / 'figs.yaml'}" in text
+    assert "'tack_time' is a required property" in text
+    assert "On instance['fig07']['panels']['a'][0]" in text
+
+
+# ---------------------------------------------------------------- figure spec schema
+
+
+def validate_figures(spec):
+    from snakemake.utils import validate as sm_validate
+
+    sm_validate(spec, str(FIGURE_SCHEMA), set_default=False)
+
+
+@pytest.mark.parametrize("path", ["config/figures.yaml", "tests/data/tiny_figures.yaml"])
+def test_shipped_figure_specs_are_valid(path):
+    validate_figures(yaml.safe_load((REPO / path).read_text()))
+
+
+FIG7A = ("fig07", "panels", "a", 0)
+STEADY = ("fig02", "panels", "shape", 0)
+FIG_BAD = [
+    (FIG7A + ("xi",), 0.5, r"On instance\['fig07'\]\['panels'\]\['a'\]\[0\]\['xi'\]"),
+    (FIG7A + ("A",), 0, r"On instance\['fig07'\]\['panels'\]\['a'\]\[0\]\['A'\]"),  # tack: A > 0
+    (FIG7A + ("R1",), "1", r"On instance\['fig07'\]\['panels'\]\['a'\]\[0\]\['R1'\]"),
+    (FIG7A + ("tack_time",), KeyError, "'tack_time' is a required property"),
+    (FIG7A + ("Xi",), 0.1, "'Xi' was unexpected"),
+    (("fig14", "panels", "a", 1, "sigma"), 3, r"\['fig14'\]\['panels'\]\['a'\]\[1\]\['sigma'\]"),
+    (("fig16", "panels", "a", 1, "chord"), 2.5, r"\['fig16'\]\['panels'\]\['a'\]\[1\]\['chord'\]"),
+    (STEADY + ("kind",), "stedy", r"On instance\['fig02'\]\['panels'\]\['shape'\]\[0\]\['kind'\]"),
+    (STEADY + ("kind",), KeyError, "'kind' is a required property"),
+    (STEADY + ("sigma",), 0.2, "'sigma' was unexpected"),     # a steady run has no sigma
+    (STEADY + ("A",), 90, r"\['fig02'\]\['panels'\]\['shape'\]\[0\]\['A'\]"),
+    (("fig07", "module"), KeyError, "'module' is a required property"),
+    (("fig07", "module"), "fig07-examples", r"On instance\['fig07'\]\['module'\]"),
+    (("fig07", "modul"), "fig07_examples", "'modul' was unexpected"),
+    (("fig06", "tables"), ["runs", "run"], r"On instance\['fig06'\]\['tables'\]\[1\]"),
+    (("fig04", "panels", "A0"), [], r"On instance\['fig04'\]\['panels'\]\['A0'\]"),
+    (("movies", "panels", "Fig 7a"), [{"kind": "steady", "R3": 10, "T0": 1, "A": 5}], "'Fig 7a'"),
+    (("fig19",), {"module": "fig19", "panels": {}, "tables": []}, "'fig19' does not match"),
+    (("fig7",), {"module": "fig07_examples", "panels": {}, "tables": []}, "'fig7' does not match"),
+]
+
+
+@pytest.mark.parametrize("path,value,message", FIG_BAD,
+                         ids=[f"{'.'.join(map(str, p))}={v!r}" for p, v, _ in FIG_BAD])
+def test_figure_schema_rejects_bad_specs_naming_the_key(path, value, message):
+    from snakemake.exceptions import WorkflowError
+
+    spec = _with(FIGURE_SPEC, path, value)
+    with pytest.raises(WorkflowError) as err:
+        validate_figures(spec)
+    assert re.search(message, str(err.value))
+
+
+@pytest.mark.parametrize("name,pointer", [
+    ("positive", "$defs/positive_list/items"),
+    ("nonnegative", "$defs/nonnegative_list/items"),
+    ("angle", "$defs/angle_list/items"),
+    ("tack_angle", "$defs/tack_grid/properties/A/items"),
+    ("xi", "$defs/tack_grid/properties/xi/items"),
+    ("sigma", "$defs/tack_grid/properties/sigma/items"),
+    ("chord", "$defs/tack_grid/properties/chord/items"),
+])
+def test_figure_schema_ranges_are_the_config_schemas(name, pointer):
+    node = yaml.safe_load(SCHEMA.read_text())
+    for part in pointer.split("/"):
+        node = node[part]
+    ours = yaml.safe_load(FIGURE_SCHEMA.read_text())["$defs"][name]
+    assert ours == {k: v for k, v in node.items() if k != "description"}
+
+
+def test_figure_schema_run_keys_are_runspecs():
+    """The schema's run specs have exactly the keys that runspec names runs by."""
+    runs = yaml.safe_load(FIGURE_SCHEMA.read_text())["$defs"]
+    tack, steady = runs["tack_run"], runs["steady_run"]
+    assert set(tack["properties"]) == set(rs.TACK_KEYS) | {"kind"}
+    assert set(tack["required"]) == set(rs.TACK_KEYS) - set(rs.TACK_DEFAULTS) | {"kind"}
+    assert set(steady["properties"]) == set(rs.STEADY_KEYS) | {"kind", "R1"}
+    assert set(steady["required"]) == set(rs.STEADY_KEYS) | {"kind"}
 
 
 def test_run_commands_follow_the_cli_contract(tmp_path):

@@ -3,6 +3,7 @@ import sys
 from pathlib import Path
 
 import yaml
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 validate(config, schema="../schemas/config.schema.yaml")
@@ -122,27 +123,18 @@ def _load_figure_spec():
         return {}
     with open(path) as f:
         spec = yaml.safe_load(f) or {}
+    try:
+        validate(spec, schema="../schemas/figures.schema.yaml", set_default=False)
+    except WorkflowError as exc:
+        raise WorkflowError(f"figure spec {path} (schema: workflow/schemas/figures.schema.yaml)",
+                            exc) from None
     limit = config["figures"]["max_runs_per_panel"]
     out = {}
     for item, entry in spec.items():
-        if not isinstance(entry, dict) or "module" not in entry:
-            raise rs.SpecError(f"{path}: entry {item!r} needs a 'module'")
-        panels, specs = {}, {}
-        for panel, runs in (entry.get("panels") or {}).items():
-            runs = list(runs or [])
-            if limit is not None:
-                runs = runs[:limit]
-            specs[str(panel)] = runs
-            try:
-                panels[str(panel)] = [run_path(r) for r in runs]
-            except rs.SpecError as exc:
-                raise rs.SpecError(f"{path}: {item} panel {panel}: {exc}") from None
-        tables = list(entry.get("tables") or [])
-        for t in tables:
-            if t not in TABLES:
-                raise rs.SpecError(f"{path}: {item}: unknown table {t!r} (one of {sorted(TABLES)})")
+        specs = {panel: runs[:limit] for panel, runs in entry["panels"].items()}
+        panels = {panel: [run_path(r) for r in runs] for panel, runs in specs.items()}
         out[item] = {"module": entry["module"], "panels": panels, "specs": specs,
-                     "tables": tables}
+                     "tables": entry["tables"]}
     return out
 
 
