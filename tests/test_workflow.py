@@ -4,6 +4,7 @@ Dry-runs only (no solver needed): every call uses a temporary results_dir, so re
 disk never change the job counts. The end-to-end run is in test_workflow_e2e.py.
 """
 import itertools
+import json
 import re
 import subprocess
 import sys
@@ -196,6 +197,34 @@ def test_slurm_profile_dry_runs(tmp_path):
     out = snakemake("-n", "--profile", "workflow/profiles/slurm", "sweep",
                     "--configfile", "config/quick.yaml", tmp_path=tmp_path)
     assert "tack_run" in out.stdout + out.stderr
+
+
+RULE_SITES = """
+import json, sys
+from pathlib import Path
+from snakemake.api import SnakemakeApi
+from snakemake.settings.types import ConfigSettings, OutputSettings, Quietness, ResourceSettings
+from snakemake_interface_executor_plugins.registry import ExecutorPluginRegistry
+
+with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+    workflow = api.workflow(resource_settings=ResourceSettings(),
+                            config_settings=ConfigSettings(config={"results_dir": sys.argv[1]}),
+                            snakefile=Path("Snakefile"), workdir=Path.cwd())._workflow
+    # the executor of workflow/profiles/slurm, which asks the workflow what stays local
+    workflow._executor_plugin = ExecutorPluginRegistry().get_plugin("slurm")
+    print(json.dumps({rule.name: workflow.is_local(rule) for rule in workflow.rules}))
+"""
+
+
+def test_only_solver_runs_are_cluster_jobs(tmp_path):
+    """Under the SLURM executor only the solver runs are submitted: tables, figures, movies and
+    the paper check run on the submitting host."""
+    proc = subprocess.run([sys.executable, "-c", RULE_SITES, str(tmp_path / "results")], cwd=REPO,
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    local = json.loads(proc.stdout.splitlines()[-1])
+    assert {"runs_table", "steady_table", "figure", "movie", "all"} <= set(local)
+    assert {rule for rule, is_local in local.items() if not is_local} == {"steady_run", "tack_run"}
 
 
 @pytest.mark.parametrize("preset", ["config/config.yaml", "config/quick.yaml"])

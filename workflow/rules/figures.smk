@@ -1,5 +1,12 @@
 # Figures, movies and the paper check, as listed in the figure spec (config/figures.yaml).
 # Each figure rule gets the result files of its panels' runs and the tables it asks for.
+# They run on the submitting host (localrules), not as cluster jobs: they only read finished runs.
+
+
+localrules:
+    figure,
+    movie,
+    paper_check,
 
 
 rule figure:

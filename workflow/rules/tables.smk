@@ -1,4 +1,11 @@
 # Tables (results/tables): runs.csv, steady.csv (solver/tables.py) and table1 (figures/table1.py).
+# Tables run on the submitting host (localrules), not as cluster jobs: they only read finished runs.
+
+
+localrules:
+    runs_table,
+    steady_table,
+    make_table1,
 
 
 rule runs_table:

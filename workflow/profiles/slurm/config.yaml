@@ -18,9 +18,11 @@ default-resources:
   # slurm_partition: "<partition>"
   # slurm_account: "<account>"
 
-# Per-rule resources. A paper-resolution tack run is single-threaded and needs about
-# 220 MB (measured max_rss, results/benchmarks); runtime is its wall-time limit in minutes,
-# generous against the measured 10 s - 2 min per run (README "Timing").
+# Per-rule resources of the two rules that become SLURM jobs; tables, figures, movies and
+# the paper check are localrules and run on the submitting host. A paper-resolution
+# tack run is single-threaded and needs about 220 MB (measured max_rss, results/benchmarks);
+# runtime is its wall-time limit in minutes, generous against the measured 10 s - 2 min per
+# run (README "Timing").
 set-threads:
   steady_run: 1
   tack_run: 1
@@ -33,15 +35,3 @@ set-resources:
     runtime: 120
     mem_mb: 1000
     cpus_per_task: 1
-  runs_table:
-    runtime: 60
-    mem_mb: 8000
-  steady_table:
-    runtime: 30
-    mem_mb: 4000
-  figure:
-    runtime: 60
-    mem_mb: 8000
-  movie:
-    runtime: 60
-    mem_mb: 4000
