@@ -233,6 +233,21 @@ def test_lint_is_clean(preset, tmp_path):
     assert "Congratulations, your workflow is in a good condition!" in out.stdout + out.stderr
 
 
+def test_conda_env_pins_every_runtime_dependency():
+    """workflow/envs/sail.yaml pins exactly (==) python and every package the project and its
+    pipeline extra need at run time (the workflow tools themselves run outside it)."""
+    env = yaml.safe_load((REPO / "workflow" / "envs" / "sail.yaml").read_text())
+    conda = [d for d in env["dependencies"] if isinstance(d, str) and d != "pip"]
+    assert [d for d in conda if not re.fullmatch(r"[A-Za-z0-9_.-]+==[0-9][0-9A-Za-z.]*", d)] == []
+    pinned = {d.split("==")[0].lower() for d in conda}
+    text = (REPO / "pyproject.toml").read_text()
+    needs = "".join(re.search(rf"^{name} = \[(.*?)\]", text, re.S | re.M).group(1)
+                    for name in ("dependencies", "pipeline"))
+    names = {re.match(r"[A-Za-z0-9_.-]+", req).group(0).lower()
+             for req in re.findall(r'"([^"]+)"', needs)}
+    assert pinned == {"python"} | names - {"snakemake", "snakemake-executor-plugin-slurm"}
+
+
 # ---------------------------------------------------------------- config schema
 
 

@@ -1,18 +1,19 @@
 # Software of every rule, for `snakemake --sdm conda`; the default (no --sdm) uses the
 # environment snakemake runs in, where `python3 -m pip install -e ".[pipeline]"` put it.
+# Pinned to the versions the test suite passes with; pyproject.toml gives the lower bounds.
 channels:
   - conda-forge
   - nodefaults
 dependencies:
-  - python>=3.10
-  - numpy>=1.24
-  - scipy>=1.11
-  - numba>=0.58
-  - h5py>=3.8
-  - matplotlib>=3.7
-  - pandas>=2.0
-  - pyyaml>=6.0
-  - imageio-ffmpeg>=0.4
+  - python==3.11.7
+  - numpy==2.4.6
+  - scipy==1.17.1
+  - numba==0.68.1
+  - h5py==3.16.0
+  - matplotlib==3.11.2
+  - pandas==3.1.2
+  - pyyaml==6.0.3
+  - imageio-ffmpeg==0.8.2
   - pip
   - pip:
       - -e ../..
