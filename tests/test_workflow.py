@@ -15,9 +15,9 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from workflow.lib import runspec as rs
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "workflow" / "lib"))
-import runspec as rs  # noqa: E402
 
 SCHEMA = REPO / "workflow" / "schemas" / "config.schema.yaml"
 FIGURE_SCHEMA = REPO / "workflow" / "schemas" / "figures.schema.yaml"

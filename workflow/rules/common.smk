@@ -1,16 +1,16 @@
 # Configuration checks, run lists and input functions (issue 4). Run naming: workflow/lib/runspec.py.
-import sys
 from pathlib import Path
 
 import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+# Snakemake puts the Snakefile's folder, the repository root, on sys.path
+from workflow.lib import runspec as rs
+
 validate(config, schema="../schemas/config.schema.yaml")
 
 REPO = Path(workflow.basedir)
-sys.path.insert(0, str(REPO / "workflow" / "lib"))
-import runspec as rs  # noqa: E402
 
 RES = config["results_dir"].rstrip("/")
 TAG = rs.numerics_tag(config["numerics"], config["steady"], config["tack"])
