@@ -1,7 +1,8 @@
 # Paper preset: every run of "Sail dynamics during tacking maneuvers" (Mavroyiakoumou & Alben).
-# Schema: workflow/schemas/config.schema.yaml. Run sets are lists of Cartesian grids; a preset
-# given with --configfile replaces each list it names. Add your own sweep by appending a grid
-# to `sweeps` (or by a config file of your own with a `sweeps:` list; see README).
+# Every key: config/README.md; schema: workflow/schemas/config.schema.yaml. Run sets are
+# lists of Cartesian grids; a preset given with --configfile replaces each list it names.
+# Add your own sweep by appending a grid to `sweeps` (or by a config file of your own with
+# a `sweeps:` list; see README).
 preset: paper
 results_dir: results
 

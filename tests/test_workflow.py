@@ -233,6 +233,25 @@ def test_lint_is_clean(preset, tmp_path):
     assert "Congratulations, your workflow is in a good condition!" in out.stdout + out.stderr
 
 
+def _schema_keys(node):
+    """Every key that a schema lists under `properties`, at any depth."""
+    if isinstance(node, list):
+        return set().union(*map(_schema_keys, node))
+    if not isinstance(node, dict):
+        return set()
+    keys = set(node.get("properties", {}))
+    return keys.union(*map(_schema_keys, node.values()))
+
+
+def test_config_readme_describes_every_key():
+    readme = (REPO / "config" / "README.md").read_text()
+    keys = set()
+    for schema in (SCHEMA, FIGURE_SCHEMA):
+        keys |= _schema_keys(yaml.safe_load(schema.read_text()))
+    assert len(keys) > 30
+    assert sorted(k for k in keys if f"`{k}`" not in readme) == []
+
+
 def test_conda_env_pins_every_runtime_dependency():
     """workflow/envs/sail.yaml pins exactly (==) python and every package the project and its
     pipeline extra need at run time (the workflow tools themselves run outside it)."""
