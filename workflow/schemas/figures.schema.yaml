@@ -3,7 +3,7 @@ description: >
   Figure spec (config/figures.yaml; keys in config/README.md): for each paper item, the
   module that draws it, its panels (ordered lists of run specs) and the tables it reads.
   Parameter ranges are those of the run grids in config.schema.yaml (a test keeps them
-  equal), so that a figure never asks for a run the solver would refuse.
+  equal): a figure asks only for runs that a preset's grids could hold.
 type: object
 additionalProperties: false
 patternProperties:
