@@ -1,4 +1,7 @@
-"""Shared by the workflow scripts: send stdout and stderr of a script to its Snakemake log."""
+"""Shared by the workflow scripts: send stdout and stderr of a script to its Snakemake log.
+
+The scripts import it by name: Snakemake puts a local script's folder on its sys.path.
+"""
 import contextlib
 import os
 import sys

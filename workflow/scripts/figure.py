@@ -1,10 +1,7 @@
 """Snakemake script: one paper figure via figures.<module>.make(inputs, tables, output)."""
 import importlib
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(snakemake.scriptdir)))
-from _log import logged  # noqa: E402
+from _log import logged
 
 with logged(snakemake.log[0]):
     module = importlib.import_module(f"figures.{snakemake.params.module}")

@@ -1,9 +1,5 @@
 """Snakemake script: paper-vs-ours report via figures.paper_check.make(tables, out_md)."""
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(snakemake.scriptdir)))
-from _log import logged  # noqa: E402
+from _log import logged
 
 with logged(snakemake.log[0]):
     from figures import paper_check

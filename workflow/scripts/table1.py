@@ -1,9 +1,5 @@
 """Snakemake script: Table I (csv, md, tex) from runs.csv via figures.table1.make."""
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(snakemake.scriptdir)))
-from _log import logged  # noqa: E402
+from _log import logged
 
 with logged(snakemake.log[0]):
     from figures import table1
