@@ -82,7 +82,7 @@ $defs:
 properties:
   preset:
     type: string
-    description: name of the preset (recorded in the logs only)
+    description: name of the preset, shown in the report (snakemake --report)
   results_dir:
     type: string
     minLength: 1
