@@ -4,6 +4,7 @@ Dry-runs only (no solver needed): every call uses a temporary results_dir, so re
 disk never change the job counts. The end-to-end run is in test_workflow_e2e.py.
 """
 import itertools
+import json
 import re
 import subprocess
 import sys
@@ -14,11 +15,12 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from workflow.lib import runspec as rs
+
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "workflow" / "lib"))
-import runspec as rs  # noqa: E402
 
 SCHEMA = REPO / "workflow" / "schemas" / "config.schema.yaml"
+FIGURE_SCHEMA = REPO / "workflow" / "schemas" / "figures.schema.yaml"
 PAPER = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
 QUICK = yaml.safe_load((REPO / "config" / "quick.yaml").read_text())
 FIGURE_SPEC = yaml.safe_load((REPO / "config" / "figures.yaml").read_text())
@@ -206,11 +208,74 @@ def test_slurm_profile_dry_runs(tmp_path):
     assert "tack_run" in out.stdout + out.stderr
 
 
+RULE_SITES = """
+import json, sys
+from pathlib import Path
+from snakemake.api import SnakemakeApi
+from snakemake.settings.types import ConfigSettings, OutputSettings, Quietness, ResourceSettings
+from snakemake_interface_executor_plugins.registry import ExecutorPluginRegistry
+
+with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+    workflow = api.workflow(resource_settings=ResourceSettings(),
+                            config_settings=ConfigSettings(config={"results_dir": sys.argv[1]}),
+                            snakefile=Path("Snakefile"), workdir=Path.cwd())._workflow
+    # the executor of workflow/profiles/slurm, which asks the workflow what stays local
+    workflow._executor_plugin = ExecutorPluginRegistry().get_plugin("slurm")
+    print(json.dumps({rule.name: workflow.is_local(rule) for rule in workflow.rules}))
+"""
+
+
+@pytest.mark.slow
+def test_only_solver_runs_are_cluster_jobs(tmp_path):
+    """Under the SLURM executor only the solver runs are submitted: tables, figures, movies and
+    the paper check run on the submitting host."""
+    proc = subprocess.run([sys.executable, "-c", RULE_SITES, str(tmp_path / "results")], cwd=REPO,
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    local = json.loads(proc.stdout.splitlines()[-1])
+    assert {"runs_table", "steady_table", "figure", "movie", "all"} <= set(local)
+    assert {rule for rule, is_local in local.items() if not is_local} == {"steady_run", "tack_run"}
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("preset", ["config/config.yaml", "config/quick.yaml"])
 def test_lint_is_clean(preset, tmp_path):
     out = snakemake("--lint", "--configfile", preset, tmp_path=tmp_path)
     assert "Congratulations, your workflow is in a good condition!" in out.stdout + out.stderr
+
+
+def _schema_keys(node):
+    """Every key that a schema lists under `properties`, at any depth."""
+    if isinstance(node, list):
+        return set().union(*map(_schema_keys, node))
+    if not isinstance(node, dict):
+        return set()
+    keys = set(node.get("properties", {}))
+    return keys.union(*map(_schema_keys, node.values()))
+
+
+def test_config_readme_describes_every_key():
+    readme = (REPO / "config" / "README.md").read_text()
+    keys = set()
+    for schema in (SCHEMA, FIGURE_SCHEMA):
+        keys |= _schema_keys(yaml.safe_load(schema.read_text()))
+    assert len(keys) > 30
+    assert sorted(k for k in keys if f"`{k}`" not in readme) == []
+
+
+def test_conda_env_pins_every_runtime_dependency():
+    """workflow/envs/sail.yaml pins exactly (==) python and every package the project and its
+    pipeline extra need at run time (the workflow tools themselves run outside it)."""
+    env = yaml.safe_load((REPO / "workflow" / "envs" / "sail.yaml").read_text())
+    conda = [d for d in env["dependencies"] if isinstance(d, str) and d != "pip"]
+    assert [d for d in conda if not re.fullmatch(r"[A-Za-z0-9_.-]+==[0-9][0-9A-Za-z.]*", d)] == []
+    pinned = {d.split("==")[0].lower() for d in conda}
+    text = (REPO / "pyproject.toml").read_text()
+    needs = "".join(re.search(rf"^{name} = \[(.*?)\]", text, re.S | re.M).group(1)
+                    for name in ("dependencies", "pipeline"))
+    names = {re.match(r"[A-Za-z0-9_.-]+", req).group(0).lower()
+             for req in re.findall(r'"([^"]+)"', needs)}
+    assert pinned == {"python"} | names - {"snakemake", "snakemake-executor-plugin-slurm"}
 
 
 # ---------------------------------------------------------------- config schema
@@ -391,8 +456,88 @@ def test_bad_figure_spec_names_the_panel(tmp_path):
     (tmp_path / "figs.yaml").write_text(yaml.safe_dump(spec))
     out = snakemake("-n", "--configfile", _write_config(tmp_path, {"figures": {"spec": str(tmp_path / "figs.yaml")}}),
                     tmp_path=tmp_path, check=False)
+    text = out.stdout + out.stderr
     assert out.returncode != 0
-    assert "fig07 panel a" in out.stdout + out.stderr
+    assert f"figure spec {tmp_path / 'figs.yaml'}" in text
+    assert "'tack_time' is a required property" in text
+    assert "On instance['fig07']['panels']['a'][0]" in text
+
+
+# ---------------------------------------------------------------- figure spec schema
+
+
+def validate_figures(spec):
+    from snakemake.utils import validate as sm_validate
+
+    sm_validate(spec, str(FIGURE_SCHEMA), set_default=False)
+
+
+@pytest.mark.parametrize("path", ["config/figures.yaml", "tests/data/tiny_figures.yaml"])
+def test_shipped_figure_specs_are_valid(path):
+    validate_figures(yaml.safe_load((REPO / path).read_text()))
+
+
+FIG7A = ("fig07", "panels", "a", 0)
+STEADY = ("fig02", "panels", "shape", 0)
+FIG_BAD = [
+    (FIG7A + ("xi",), 0.5, r"On instance\['fig07'\]\['panels'\]\['a'\]\[0\]\['xi'\]"),
+    (FIG7A + ("A",), 0, r"On instance\['fig07'\]\['panels'\]\['a'\]\[0\]\['A'\]"),  # tack: A > 0
+    (FIG7A + ("R1",), "1", r"On instance\['fig07'\]\['panels'\]\['a'\]\[0\]\['R1'\]"),
+    (FIG7A + ("tack_time",), KeyError, "'tack_time' is a required property"),
+    (FIG7A + ("Xi",), 0.1, "'Xi' was unexpected"),
+    (("fig14", "panels", "a", 1, "sigma"), 3, r"\['fig14'\]\['panels'\]\['a'\]\[1\]\['sigma'\]"),
+    (("fig16", "panels", "a", 1, "chord"), 2.5, r"\['fig16'\]\['panels'\]\['a'\]\[1\]\['chord'\]"),
+    (STEADY + ("kind",), "stedy", r"On instance\['fig02'\]\['panels'\]\['shape'\]\[0\]\['kind'\]"),
+    (STEADY + ("kind",), KeyError, "'kind' is a required property"),
+    (STEADY + ("sigma",), 0.2, "'sigma' was unexpected"),     # a steady run has no sigma
+    (STEADY + ("A",), 90, r"\['fig02'\]\['panels'\]\['shape'\]\[0\]\['A'\]"),
+    (("fig07", "module"), KeyError, "'module' is a required property"),
+    (("fig07", "module"), "fig07-examples", r"On instance\['fig07'\]\['module'\]"),
+    (("fig07", "modul"), "fig07_examples", "'modul' was unexpected"),
+    (("fig06", "tables"), ["runs", "run"], r"On instance\['fig06'\]\['tables'\]\[1\]"),
+    (("fig04", "panels", "A0"), [], r"On instance\['fig04'\]\['panels'\]\['A0'\]"),
+    (("movies", "panels", "Fig 7a"), [{"kind": "steady", "R3": 10, "T0": 1, "A": 5}], "'Fig 7a'"),
+    (("fig19",), {"module": "fig19", "panels": {}, "tables": []}, "'fig19' does not match"),
+    (("fig7",), {"module": "fig07_examples", "panels": {}, "tables": []}, "'fig7' does not match"),
+]
+
+
+@pytest.mark.parametrize("path,value,message", FIG_BAD,
+                         ids=[f"{'.'.join(map(str, p))}={v!r}" for p, v, _ in FIG_BAD])
+def test_figure_schema_rejects_bad_specs_naming_the_key(path, value, message):
+    from snakemake.exceptions import WorkflowError
+
+    spec = _with(FIGURE_SPEC, path, value)
+    with pytest.raises(WorkflowError) as err:
+        validate_figures(spec)
+    assert re.search(message, str(err.value))
+
+
+@pytest.mark.parametrize("name,pointer", [
+    ("positive", "$defs/positive_list/items"),
+    ("nonnegative", "$defs/nonnegative_list/items"),
+    ("angle", "$defs/angle_list/items"),
+    ("tack_angle", "$defs/tack_grid/properties/A/items"),
+    ("xi", "$defs/tack_grid/properties/xi/items"),
+    ("sigma", "$defs/tack_grid/properties/sigma/items"),
+    ("chord", "$defs/tack_grid/properties/chord/items"),
+])
+def test_figure_schema_ranges_are_the_config_schemas(name, pointer):
+    node = yaml.safe_load(SCHEMA.read_text())
+    for part in pointer.split("/"):
+        node = node[part]
+    ours = yaml.safe_load(FIGURE_SCHEMA.read_text())["$defs"][name]
+    assert ours == {k: v for k, v in node.items() if k != "description"}
+
+
+def test_figure_schema_run_keys_are_runspecs():
+    """The schema's run specs have exactly the keys that runspec names runs by."""
+    runs = yaml.safe_load(FIGURE_SCHEMA.read_text())["$defs"]
+    tack, steady = runs["tack_run"], runs["steady_run"]
+    assert set(tack["properties"]) == set(rs.TACK_KEYS) | {"kind"}
+    assert set(tack["required"]) == set(rs.TACK_KEYS) - set(rs.TACK_DEFAULTS) | {"kind"}
+    assert set(steady["properties"]) == set(rs.STEADY_KEYS) | {"kind", "R1"}
+    assert set(steady["required"]) == set(rs.STEADY_KEYS) | {"kind"}
 
 
 @pytest.mark.slow
