@@ -262,17 +262,6 @@ def _check_initial(path):
     return steady
 
 
-def _json_safe(v):
-    """NaN/inf -> null, so that summary prints strict JSON."""
-    if isinstance(v, float) and not math.isfinite(v):
-        return None
-    if isinstance(v, dict):
-        return {k: _json_safe(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_json_safe(x) for x in v]
-    return v
-
-
 def main(argv=None):
     parser = build_parser()
     try:
@@ -292,7 +281,8 @@ def _dispatch(args):
             res = io.load(args.file)
         except io.ResultFileError as exc:
             raise InputError(str(exc)) from None
-        print(json.dumps(_json_safe(summarize(res)), allow_nan=False))
+        from .files import plain
+        print(json.dumps(plain(summarize(res)), allow_nan=False))
         return 0
 
     num = _numerics(args)

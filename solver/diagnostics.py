@@ -17,6 +17,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import chebyshev
+from .files import plain
 
 #: Runs that stopped before this time are excluded from statistics (paper sec. 4).
 T_MIN_USABLE = 150.0
@@ -376,26 +377,11 @@ def usable(summary, t_min=T_MIN_USABLE):
 
 # -------------------------------------------------------------------------- summary
 
-def _plain(v):
-    """A JSON-friendly plain value: numpy scalars unwrapped, NaN/inf -> None."""
-    if isinstance(v, bytes):
-        v = v.decode()
-    if isinstance(v, np.ndarray) and v.ndim == 0:
-        v = v.item()
-    if isinstance(v, np.generic):
-        v = v.item()
-    if isinstance(v, float) and not math.isfinite(v):
-        return None
-    if isinstance(v, np.ndarray):
-        return [_plain(a) for a in v.tolist()]
-    return v
-
-
 def _last(series, name):
     a = series.get(name)
     if a is None or np.size(a) == 0:
         return None
-    return _plain(float(np.asarray(a, dtype=float).reshape(-1)[-1]))
+    return plain(float(np.asarray(a, dtype=float).reshape(-1)[-1]))
 
 
 def _finite_frames(x, y):
@@ -410,13 +396,13 @@ def summarize(result):
     y_dist, t1, t2, t3, flip. Whatever cannot be computed (no saved step, non-finite
     data, A = 0) is None; flip is 'indeterminate' for runs that ended before t = 150.
     """
-    attrs = {k: _plain(v) for k, v in result.attrs.items()}
+    attrs = {k: plain(v) for k, v in result.attrs.items()}
     series = result.series
     out = dict(attrs)
     t = np.asarray(series.get("t", np.zeros(0)), dtype=float).reshape(-1)
     nt = t.size
     out["status"] = attrs.get("status", "unknown")
-    out["t_reached"] = _plain(float(t[-1])) if nt else _plain(attrs.get("t_reached"))
+    out["t_reached"] = plain(float(t[-1])) if nt else plain(attrs.get("t_reached"))
     for name in ("lift", "drag", "lift_noLES", "drag_noLES"):
         out[name] = _last(series, name)
     x = series.get("x")
@@ -430,15 +416,15 @@ def summarize(result):
         y = np.asarray(y, dtype=float)
         xl, yl = x[-1], y[-1]
         if _finite_frames(xl, yl):
-            out["y_defl"] = _plain(y_defl(xl, yl))
-            out["kappa_bar"] = _plain(closest_arc(xl, yl)[0])
+            out["y_defl"] = plain(y_defl(xl, yl))
+            out["kappa_bar"] = plain(closest_arc(xl, yl)[0])
     if attrs.get("kind") == "tack":
         out.update({"y_dist": None, "t1": None, "t2": None, "t3": None,
                     "flip": INDETERMINATE})
         if have and _finite_frames(x, y):
             with np.errstate(divide="ignore", invalid="ignore"):
-                out["y_dist"] = _plain(y_dist(t, x, y))
+                out["y_dist"] = plain(y_dist(t, x, y))
                 t1, t2, t3 = flip_times(t, y)
-            out["t1"], out["t2"], out["t3"] = _plain(t1), _plain(t2), _plain(t3)
+            out["t1"], out["t2"], out["t3"] = plain(t1), plain(t2), plain(t3)
             out["flip"] = classify_flip(t, x, y)
     return out

@@ -7,11 +7,9 @@ file is reported by `load` / `read_attrs` as one `ResultFileError` line, never a
 """
 import hashlib
 import json
-import os
 import platform
 import subprocess
 import sys
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -19,6 +17,7 @@ import h5py
 import numpy as np
 
 from . import __version__
+from .files import atomic_path, plain
 
 SCHEMA_VERSION = 1
 
@@ -101,16 +100,9 @@ def _dataset(group, name, arr, opts):
 
 
 def write_result(path, result):
-    """Write `result` to `path` atomically: a temporary file in the same folder, then rename.
-
-    The temporary file is fsync'ed before the rename and the folder after it; readers see
-    either the previous file or the complete new one. Nothing is left behind on an error.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    """Write `result` to `path` atomically (`solver.files.atomic_path`): readers see either
+    the previous file or the complete new one, and nothing is left behind on an error."""
+    with atomic_path(path) as tmp:
         with h5py.File(tmp, "w", track_order=True, libver=("v110", "latest")) as f:
             attrs = dict(result.attrs)
             attrs.setdefault("schema_version", SCHEMA_VERSION)
@@ -134,41 +126,6 @@ def write_result(path, result):
             # string attributes live in the global heap, which HDF5 does not checksum:
             # a digest of all attributes, itself in a checksummed object header
             prov.attrs[DIGEST] = np.frombuffer(_digest(f), dtype=np.uint8)
-        _fsync(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())   # mkstemp makes 0600; results are shared files
-        os.replace(tmp, path)
-        _fsync_dir(path.parent)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def _umask():
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def _fsync(name):
-    fd = os.open(name, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
-def _fsync_dir(folder):
-    try:
-        fd = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
 
 
 DIGEST = "attrs_sha256"
@@ -176,12 +133,11 @@ DIGEST = "attrs_sha256"
 
 def _digest(f):
     """SHA-256 of the root and /provenance attributes as read back (canonical JSON)."""
-    items = [("", k, _plain(v)) for k, v in f.attrs.items()]
+    items = [("", k, plain(v, finite=False)) for k, v in f.attrs.items()]
     if "provenance" in f:
-        items += [("provenance", k, _plain(v)) for k, v in f["provenance"].attrs.items()
-                  if k != DIGEST]
-    text = json.dumps(sorted(items, key=lambda x: (x[0], x[1])),
-                      default=lambda o: repr(o.tolist() if hasattr(o, "tolist") else o))
+        items += [("provenance", k, plain(v, finite=False))
+                  for k, v in f["provenance"].attrs.items() if k != DIGEST]
+    text = json.dumps(sorted(items, key=lambda x: (x[0], x[1])))
     return hashlib.sha256(text.encode("utf-8", "surrogatepass")).digest()
 
 
@@ -201,14 +157,6 @@ def _attr_value(v):
         return json.dumps(v)
     if isinstance(v, bool):
         return int(v)
-    return v
-
-
-def _plain(v):
-    if isinstance(v, bytes):
-        v = v.decode()
-    if isinstance(v, np.generic):
-        v = v.item()
     return v
 
 
@@ -241,7 +189,7 @@ def read_attrs(path):
     try:
         with f:
             _verify(f, path)
-            return {k: _plain(v) for k, v in f.attrs.items()}
+            return {k: plain(v, finite=False) for k, v in f.attrs.items()}
     except ResultFileError:
         raise
     except Exception as exc:
@@ -256,7 +204,8 @@ def read_provenance(path):
             if "provenance" not in f:
                 return {}
             _verify(f, path)
-            return {k: _plain(v) for k, v in f["provenance"].attrs.items() if k != DIGEST}
+            return {k: plain(v, finite=False) for k, v in f["provenance"].attrs.items()
+                    if k != DIGEST}
     except ResultFileError:
         raise
     except Exception as exc:
@@ -273,7 +222,7 @@ def load(path):
     try:
         with f:
             _verify(f, path)
-            attrs = {k: _plain(v) for k, v in f.attrs.items()}
+            attrs = {k: plain(v, finite=False) for k, v in f.attrs.items()}
             if "kind" not in attrs or "alpha" not in f or "t" not in f:
                 raise ResultFileError(f"{path}: not a solver result file (missing kind/alpha/t)")
             alpha = f["alpha"][()]

@@ -6,10 +6,10 @@ Result files are opened read-only. A file that cannot be read raises
 `solver.io.ResultFileError` naming it: a table is never built from a partial set.
 """
 import math
-from pathlib import Path
 
 import pandas as pd
 
+from .files import atomic_path, plain
 from .io import load
 
 #: Parameter columns of runs.csv, in order (docs/hdf5.md attribute names).
@@ -36,18 +36,14 @@ def summarize_file(path):
     return summarize(load(path))
 
 
-def _plain(value):
-    """JSON/CSV-friendly scalar: numpy scalars to Python, None to NaN."""
-    if value is None:
-        return math.nan
-    if hasattr(value, "item") and getattr(value, "ndim", 0) == 0:
-        return value.item()
-    return value
+def _cell(value):
+    # None is an empty cell that pandas can keep in a float column
+    return math.nan if value is None else plain(value, finite=False)
 
 
 def row(summary, path, params, results, sets=""):
     """One table row: the listed parameter and result keys of `summary` (NaN when absent)."""
-    out = {k: _plain(summary.get(k)) for k in params + results}
+    out = {k: _cell(summary.get(k)) for k in params + results}
     out["sets"] = sets
     out["path"] = str(path)
     return out
@@ -97,11 +93,8 @@ def build_steady_table(paths, sets=None, summarize=summarize_file):
 
 
 def _write(df, out_csv):
-    out_csv = Path(out_csv)
-    out_csv.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_csv.with_name(f".{out_csv.name}.tmp")
-    df.to_csv(tmp, index=False)
-    tmp.replace(out_csv)
+    with atomic_path(out_csv) as tmp:
+        df.to_csv(tmp, index=False)
     return df
 
 

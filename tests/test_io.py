@@ -13,7 +13,7 @@ import h5py
 import numpy as np
 import pytest
 
-from solver import cli
+from solver import cli, files
 from solver import io as sio
 from solver.io import Result, ResultFileError, check_result, load, read_attrs, write_result
 
@@ -152,7 +152,7 @@ def test_final_path_appears_only_complete(tmp_path, monkeypatch):
             seen["ok"] = "t" in f and "provenance" in f
         real_replace(src, dst)
 
-    monkeypatch.setattr(sio.os, "replace", spy)
+    monkeypatch.setattr(files.os, "replace", spy)
     write_result(path, fake_result())
     assert seen["dst"] == path and seen["src"].parent == path.parent
     assert seen["src"].name.startswith(".r.h5.") and seen["src"].name.endswith(".tmp")
@@ -166,8 +166,8 @@ def test_process_killed_while_writing_leaves_no_final_file(tmp_path):
 import os, signal, sys
 sys.path.insert(0, {str(REPO / 'tests')!r})
 from test_io import fake_result
-from solver import io
-io.os.replace = lambda *a: os.kill(os.getpid(), signal.SIGKILL)
+from solver import files, io
+files.os.replace = lambda *a: os.kill(os.getpid(), signal.SIGKILL)
 io.write_result({str(tmp_path / 'r.h5')!r}, fake_result())
 """
     r = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True,
