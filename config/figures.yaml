@@ -458,18 +458,6 @@ fig18:
       - {kind: steady, R3: 100, T0: 10, A: 20}
   tables: []
 
-# Table I: figures.table1.make(runs_csv, out_csv, out_md, out_tex) -- a table, not a figure (no panels)
-table1:
-  module: table1
-  panels: {}
-  tables: [runs]
-
-# Paper-vs-ours report: figures.paper_check.make(tables, out_md) writes results/paper_check.md
-paper_check:
-  module: paper_check
-  panels: {}
-  tables: [runs, steady, table1]
-
 # Supplementary movies: figures.movies.make_movie(h5_path, mp4_path), one mp4 per panel named <panel>.mp4
 movies:
   module: movies

@@ -1,7 +1,7 @@
 # The paper's numbers (Mavroyiakoumou & Alben, "Sail dynamics during tacking maneuvers"),
-# read by figures/table1.py and figures/paper_check.py. No paper number lives in code.
+# read by solver/tables/table1.py and solver/tables/paper_check.py. No paper number lives in code.
 # Each claim: id, where (section / figure / table of the paper), text (the paper's words),
-# paper (its value), check (the function of figures/paper_check.py that computes ours),
+# paper (its value), check (the function of solver/tables/paper_check.py that computes ours),
 # compare (how ours and theirs are judged: exact, abs:<tol>, rel:<tol>, le:<bound>,
 # ge:<bound>, true), and optional args passed to the check (the paper's own thresholds
 # and the run filters a claim is about).

@@ -1,4 +1,4 @@
-"""Reading results for the figures: runs that may be missing, failed or short, and tables.
+"""Reading results for the figures: runs that may be missing, failed or short.
 
 Figures never call the solver. A result file is read once with `solver.io.load`
 (read-only); its scalar diagnostics (y_defl, y_dist, t1, t2, t3, flip class, lift,
@@ -11,13 +11,12 @@ import logging
 import math
 import warnings
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from solver import chebyshev
 from solver import io as sio
+from solver.tables.frame import column, read_table  # noqa: F401  (the figures' table access)
 
 log = logging.getLogger("figures")
 
@@ -229,23 +228,6 @@ def panel_runs(runs, key, n):
     """The runs of panel `key` padded with None to length n (quick preset: only run 1)."""
     lst = list(runs.get(key, []))[:n]
     return lst + [None] * (n - len(lst))
-
-
-def read_table(path):
-    """A CSV table as a DataFrame; missing or empty files give an empty DataFrame."""
-    if not path or not Path(path).exists() or Path(path).stat().st_size == 0:
-        return pd.DataFrame()
-    try:
-        return pd.read_csv(path)
-    except pd.errors.EmptyDataError:
-        return pd.DataFrame()
-
-
-def column(df, name, default=np.nan):
-    """Column `name` of df as a float array (filled with `default` when absent)."""
-    if name in df.columns:
-        return pd.to_numeric(df[name], errors="coerce").to_numpy(dtype=float)
-    return np.full(len(df), default, dtype=float)
 
 
 def fliptimes_text(run):

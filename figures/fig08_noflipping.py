@@ -4,7 +4,7 @@ Top left: y_dist (log axis) of every usable sweep run of runs.csv (t_reached >= 
 descending order, coloured by group; each letter is joined to its representative's
 (rank, y_dist) by vertical and horizontal hash marks.
 
-Groups follow the rule of `figures._groups` (flip class and y_dist for E, I, J; the
+Groups follow the rule of `solver.tables.groups` (flip class and y_dist for E, I, J; the
 (R3, A, T0) families of the paper's text for A-D, F-H). Each letter's representative is
 the run listed under that letter in config/figures.yaml (fixed so that the workflow
 knows which result files to read): a member of the letter's family with R1 = 0.01,
@@ -23,7 +23,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib import transforms
 
-from . import _common, _draw, _groups, style
+from solver.tables import groups as _groups
+
+from . import _common, _draw, style
 
 BOTTOM = "ABCDFGH"
 OSCILLATING = "EI"

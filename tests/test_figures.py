@@ -112,7 +112,8 @@ def runs_table(path):
                                          t1=20 + A, t2=40 + dt, t3=60 + dt,
                                          flip="flipped" if flipped else "not_flipped",
                                          lift=2.0 + 0.05 * A, drag=0.0, lift_noLES=1.8,
-                                         drag_noLES=0.0))
+                                         drag_noLES=0.0, sweep=True, overshoot=False,
+                                         slack=False))
     rows[0].update(status="failed", t_reached=80.0)
     pd.DataFrame(rows).to_csv(path, index=False)
 
@@ -256,7 +257,7 @@ def test_save_is_byte_stable(tmp_path):
 
 
 def test_paper_check_report(data, tmp_path):
-    from figures import paper_check, table1
+    from solver.tables import paper_check, table1
     table1.make(data / "runs.csv", tmp_path / "t1.csv", tmp_path / "t1.md", tmp_path / "t1.tex")
     tables = {"runs": str(data / "runs.csv"), "steady": str(data / "steady.csv"),
               "table1": str(tmp_path / "t1.csv")}
@@ -278,7 +279,7 @@ def test_paper_check_report(data, tmp_path):
 
 
 def test_paper_check_without_tables(tmp_path):
-    from figures import paper_check
+    from solver.tables import paper_check
     rows = paper_check.make({}, tmp_path / "pc.md")
     assert rows and all(r["verdict"] == "untested" for r in rows)
 

@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from figures import _groups, table1
+from solver.tables import groups, table1
 
 
 def _row(R3, T0, A, y_dist, flip, t_reached=500.0, **kw):
@@ -87,4 +87,4 @@ def test_group_rule():
         _row(100, 0.01, 5, 0.03, "indeterminate"), _row(10, 1, 5, 1.3, "indeterminate"),
         _row(100, 1, 10, 0.45, "not_flipped"),  # no paper family: nearest median (G, 0.5)
     ])
-    assert list(_groups.assign(df)) == ["A", "F", "G", "J", "I", "E", "G"]
+    assert list(groups.assign(df)) == ["A", "F", "G", "J", "I", "E", "G"]

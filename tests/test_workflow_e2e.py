@@ -38,7 +38,7 @@ def snakemake(*args, results):
 def test_tiny_preset_end_to_end(tmp_path):
     res = tmp_path / "results"
     targets = [f"{res}/tables/runs.csv", f"{res}/tables/steady.csv"]
-    if _has("figures.table1", "make"):
+    if _has("solver.tables.table1", "make"):
         targets.append("table1")
     if _has("figures.fig07_examples", "make"):
         targets.append("fig07")

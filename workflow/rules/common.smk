@@ -205,14 +205,14 @@ REFERENCE = REPO / "config" / "paper_reference.yaml"
 REFERENCE_INPUT = [str(REFERENCE)] if REFERENCE.exists() else []
 
 
-def figure_module_source(module):
-    """The figure module's source file, as an input: editing it rebuilds the figure."""
-    path = REPO / "figures" / f"{module}.py"
+def module_source(module):
+    """A module's source file (dotted name), as an input: editing it rebuilds the output."""
+    path = REPO.joinpath(*module.split(".")).with_suffix(".py")
     return [str(path)] if path.exists() else []
 
 
 def get_figure_source(wildcards):
-    return figure_module_source(FIG_SPEC[wildcards.fig]["module"])
+    return module_source(f"figures.{FIG_SPEC[wildcards.fig]['module']}")
 
 
 def get_movie_input(wildcards):

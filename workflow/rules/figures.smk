@@ -25,7 +25,7 @@ rule figure:
 rule movie:
     input:
         run=get_movie_input,
-        source=figure_module_source("movies"),
+        source=module_source("figures.movies"),
     output:
         f"{RES}/movies/{{movie}}.mp4",
     log:
@@ -42,7 +42,7 @@ rule paper_check:
     input:
         tables=TABLES.values(),
         reference=REFERENCE_INPUT,
-        source=figure_module_source("paper_check"),
+        source=module_source("solver.tables.paper_check"),
     output:
         report(PAPER_CHECK, category="Tables"),
     log:

@@ -1,4 +1,4 @@
-# Tables (results/tables): runs.csv, steady.csv (solver/tables.py) and table1 (figures/table1.py).
+# Tables (results/tables), computed by solver/tables/: runs.csv, steady.csv (runs.py) and table1 (table1.py).
 
 
 rule runs_table:
@@ -35,7 +35,7 @@ rule make_table1:
     input:
         runs=TABLES["runs"],
         reference=REFERENCE_INPUT,
-        source=figure_module_source("table1"),
+        source=module_source("solver.tables.table1"),
     output:
         csv=report(TABLES["table1"], category="Tables"),
         md=report(TABLE1_MD, category="Tables"),

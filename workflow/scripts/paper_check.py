@@ -1,4 +1,4 @@
-"""Snakemake script: paper-vs-ours report via figures.paper_check.make(tables, out_md)."""
+"""Snakemake script: paper-vs-ours report via solver.tables.paper_check.make(tables, out_md)."""
 import sys
 from pathlib import Path
 
@@ -6,6 +6,6 @@ sys.path.insert(0, str(Path(snakemake.scriptdir)))
 from _log import logged  # noqa: E402
 
 with logged(snakemake.log[0]):
-    from figures import paper_check
+    from solver.tables import paper_check
 
     paper_check.make(dict(snakemake.params.tables), snakemake.output[0])

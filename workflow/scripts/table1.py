@@ -1,4 +1,4 @@
-"""Snakemake script: Table I (csv, md, tex) from runs.csv via figures.table1.make."""
+"""Snakemake script: Table I (csv, md, tex) from runs.csv via solver.tables.table1.make."""
 import sys
 from pathlib import Path
 
@@ -6,7 +6,7 @@ sys.path.insert(0, str(Path(snakemake.scriptdir)))
 from _log import logged  # noqa: E402
 
 with logged(snakemake.log[0]):
-    from figures import table1
+    from solver.tables import table1
 
     out = snakemake.output
     table1.make(snakemake.input.runs, out.csv, out.md, out.tex)

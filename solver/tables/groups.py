@@ -19,32 +19,29 @@ rule, `solver.diagnostics.T_MIN_USABLE`), each with y_dist and the flip class of
 import numpy as np
 import pandas as pd
 
-from . import _common
+from ..diagnostics import T_MIN_USABLE as T_MIN
+from .frame import column
 
-T_MIN = 150.0
 Y_SPLIT = 0.1
 LETTERS = "ABCDEFGHIJ"
 FAMILIES = {"A": (10, 5, 0.01), "B": (10, 5, 0.1), "C": (10, 5, 1.0), "D": (10, 10, 0.01),
             "F": (10, 10, 0.1), "G": (100, 5, 0.01), "H": (100, 5, 0.1)}
 
 
-def _truthy(s):
+def truthy(s):
+    """A boolean column as read back from CSV (True/False, 1/0, yes/no)."""
     return s.astype(str).str.strip().str.lower().isin(["true", "1", "yes"])
 
 
+def sweep(df):
+    """Rows of runs.csv that belong to a sweep (column `sweep`; no overshoot or slack run)."""
+    return df[truthy(df["sweep"]).to_numpy()] if len(df) else df
+
+
 def usable_sweep(df, t_min=T_MIN):
-    """Rows of runs.csv that enter the statistics: sweep runs (when marked) with t_reached >= t_min."""
-    if df.empty:
-        return df
-    sel = np.ones(len(df), dtype=bool)
-    if "sweep" in df.columns:
-        sel &= _truthy(df["sweep"]).to_numpy()
-    else:
-        sig = _common.column(df, "sigma", 0.0)
-        ch = _common.column(df, "chord", 2.0)
-        sel &= (np.nan_to_num(sig) == 0.0) & (np.nan_to_num(ch, nan=2.0) == 2.0)
-    sel &= _common.column(df, "t_reached") >= t_min
-    return df[sel]
+    """Rows of runs.csv that enter the statistics: sweep runs with t_reached >= t_min."""
+    df = sweep(df)
+    return df[column(df, "t_reached") >= t_min] if len(df) else df
 
 
 def assign(df):
@@ -52,8 +49,8 @@ def assign(df):
     if df.empty:
         return pd.Series([], dtype=object)
     flip = df.get("flip", pd.Series(["indeterminate"] * len(df), index=df.index)).astype(str)
-    yd = pd.Series(_common.column(df, "y_dist"), index=df.index)
-    R3, A, T0 = (_common.column(df, k) for k in ("R3", "A", "T0"))
+    yd = pd.Series(column(df, "y_dist"), index=df.index)
+    R3, A, T0 = (column(df, k) for k in ("R3", "A", "T0"))
     out = pd.Series([""] * len(df), index=df.index, dtype=object)
     out[flip == "flipped"] = "J"
     ind = flip == "indeterminate"

@@ -1,4 +1,4 @@
-"""Result tables of the workflow (issue 4): one CSV row per run.
+"""runs.csv and steady.csv: one CSV row per run.
 
 `runs.csv` has one row per tack run, `steady.csv` one row per steady run; both are built
 from `solver.diagnostics.summarize(solver.io.load(path))` (keys in docs/interfaces.md).
@@ -9,8 +9,8 @@ import math
 
 import pandas as pd
 
-from .files import atomic_path, plain
-from .io import load
+from ..files import atomic_path, plain
+from ..io import load
 
 #: Parameter columns of runs.csv, in order (docs/hdf5.md attribute names).
 TACK_PARAMS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord", "t_i", "t_f",
@@ -31,7 +31,7 @@ STEADY_COLUMNS = STEADY_PARAMS + STEADY_RESULTS + ("sets", "path")
 
 def summarize_file(path):
     """Summary dict of one result file (`solver.diagnostics.summarize` of the loaded file)."""
-    from .diagnostics import summarize
+    from ..diagnostics import summarize
 
     return summarize(load(path))
 

@@ -8,11 +8,12 @@ A claim whose data are missing (e.g. the quick preset's short runs never reach t
 is reported as 'untested', not as agreement.
 """
 import math
-from pathlib import Path
 
 import numpy as np
 
-from . import _common, _groups, table1
+from ..files import atomic_path
+from . import groups, table1
+from .frame import column, read_table
 
 TIMES = ("t1", "t2", "t3")
 DYN_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi")
@@ -21,24 +22,16 @@ DYN_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi")
 # --- helpers ---------------------------------------------------------------------------
 
 def _sweep(tabs):
-    df = tabs["runs"]
-    if df.empty:
-        return df
-    if "sweep" in df.columns:
-        return df[_groups._truthy(df["sweep"]).to_numpy()]
-    sig = np.nan_to_num(_common.column(df, "sigma", 0.0))
-    ch = np.nan_to_num(_common.column(df, "chord", 2.0), nan=2.0)
-    return df[(sig == 0.0) & (ch == 2.0)]
+    return groups.sweep(tabs["runs"])
 
 
 def _usable(tabs):
-    df = _sweep(tabs)
-    return df[_common.column(df, "t_reached") >= _groups.T_MIN] if len(df) else df
+    return groups.usable_sweep(tabs["runs"])
 
 
 def _with_groups(df):
     df = df.copy()
-    df["group"] = _groups.assign(df).to_numpy() if len(df) else []
+    df["group"] = groups.assign(df).to_numpy() if len(df) else []
     df["flipped_IJ"] = df["group"].isin(["I", "J"])
     return df
 
@@ -48,7 +41,7 @@ def _pairs(df, vary):
     keys = [k for k in DYN_KEYS if k != vary and k in df.columns]
     d = df.copy()
     for k in keys:
-        d[k] = _common.column(d, k).round(8)
+        d[k] = column(d, k).round(8)
     return d.merge(d, on=keys, suffixes=("_a", "_b"))
 
 
@@ -64,16 +57,16 @@ def n_sweep(tabs):
 
 def n_failed_before(tabs, t):
     df = _sweep(tabs)
-    return _none_if_empty(df, int((_common.column(df, "t_reached") < t).sum()))
+    return _none_if_empty(df, int((column(df, "t_reached") < t).sum()))
 
 
 def failed_fraction(tabs, t, R1, tack_time, xi_max):
     df = _sweep(tabs)
-    f = df[_common.column(df, "t_reached") < t] if len(df) else df
+    f = df[column(df, "t_reached") < t] if len(df) else df
     if len(f) == 0:
         return None
-    sel = (np.isclose(_common.column(f, "R1"), R1) & np.isclose(_common.column(f, "tack_time"), tack_time)
-           & (_common.column(f, "xi") <= xi_max + 1e-12))
+    sel = (np.isclose(column(f, "R1"), R1) & np.isclose(column(f, "tack_time"), tack_time)
+           & (column(f, "xi") <= xi_max + 1e-12))
     return float(sel.mean())
 
 
@@ -84,7 +77,7 @@ def n_usable(tabs):
 
 def n_usable_below(tabs, t):
     df = _usable(tabs)
-    return _none_if_empty(df, int((_common.column(df, "t_reached") < t).sum()))
+    return _none_if_empty(df, int((column(df, "t_reached") < t).sum()))
 
 
 def n_flipped(tabs):
@@ -105,7 +98,7 @@ def _faster_count(df, vary, b_pred):
         return 0
     slower = np.zeros(len(p), dtype=bool)
     for k in TIMES:
-        slower |= (_common.column(p, f"{k}_b") > _common.column(p, f"{k}_a"))
+        slower |= (column(p, f"{k}_b") > column(p, f"{k}_a"))
     p = p[slower]
     return int(p.drop_duplicates(subset=[c for c in p.columns if c.endswith("_a")]).shape[0])
 
@@ -133,7 +126,7 @@ def n_slower_dt10(tabs):
     p = p[np.isclose(p["tack_time_a"], 10) & np.isclose(p["tack_time_b"], 80)]
     worse = np.zeros(len(p), dtype=bool)
     for k in TIMES:
-        worse |= _common.column(p, f"{k}_a") > _common.column(p, f"{k}_b")
+        worse |= column(p, f"{k}_a") > column(p, f"{k}_b")
     return int(worse.sum())
 
 
@@ -156,7 +149,7 @@ def n_flip_dt80_not_dt10(tabs):
 
 def pct_flipped_at(tabs, A):
     df = _usable(tabs)
-    df = df[np.isclose(_common.column(df, "A"), A)] if len(df) else df
+    df = df[np.isclose(column(df, "A"), A)] if len(df) else df
     return _none_if_empty(df, 100.0 * float(_with_groups(df)["flipped_IJ"].mean()) if len(df) else None)
 
 
@@ -164,14 +157,14 @@ def _ours_table1(tabs):
     t = tabs.get("table1")
     if t is None or t.empty or "n_runs" not in t.columns:
         t = table1.compute(tabs["runs"])
-    return t[_common.column(t, "n_runs") > 0]
+    return t[column(t, "n_runs") > 0]
 
 
 def table1_two_groups(tabs, small, lo, hi, pct_max):
     t = _ours_table1(tabs)
     if len(t) == 0:
         return None
-    m, p = _common.column(t, "mean_y_dist"), _common.column(t, "pct_flipped")
+    m, p = column(t, "mean_y_dist"), column(t, "pct_flipped")
     ok = ((p >= 100 - 1e-9) & (m < small)) | ((p <= pct_max) & (m >= lo) & (m <= hi))
     return bool(ok.all())
 
@@ -195,8 +188,8 @@ def n_initial_shapes(tabs):
     df = _sweep(tabs)
     if len(df) == 0:
         return None
-    keys = np.round(np.c_[_common.column(df, "R3"), _common.column(df, "T0"),
-                          _common.column(df, "A")], 8)
+    keys = np.round(np.c_[column(df, "R3"), column(df, "T0"),
+                          column(df, "A")], 8)
     return int(len({tuple(k) for k in keys}))
 
 
@@ -214,10 +207,10 @@ def T0_threshold(tabs, ydefl_zero):
     df = _steady(tabs)
     if len(df) == 0:
         return None
-    df = df[np.isclose(_common.column(df, "A"), 0.0) & np.isclose(_common.column(df, "R3"), 10.0)]
+    df = df[np.isclose(column(df, "A"), 0.0) & np.isclose(column(df, "R3"), 10.0)]
     if len(df) == 0:
         return None
-    d = df.assign(T0n=_common.column(df, "T0"), yd=np.abs(_common.column(df, "y_defl")))
+    d = df.assign(T0n=column(df, "T0"), yd=np.abs(column(df, "y_defl")))
     d = d.sort_values("T0n")
     flat = (d["yd"] < ydefl_zero).to_numpy()
     if not flat.any():
@@ -232,8 +225,8 @@ def max_steady_drag_ratio(tabs):
     df = _steady(tabs)
     if len(df) == 0:
         return None
-    L, D = _common.column(df, "lift"), _common.column(df, "drag")
-    ok = np.isfinite(L) & np.isfinite(D) & (np.abs(L) > 1e-6) & (_common.column(df, "A") > 0)
+    L, D = column(df, "lift"), column(df, "drag")
+    ok = np.isfinite(L) & np.isfinite(D) & (np.abs(L) > 1e-6) & (column(df, "A") > 0)
     return float(np.max(np.abs(D[ok] / L[ok]))) if ok.any() else None
 
 
@@ -242,7 +235,7 @@ def les_monotonicity_violations(tabs):
     if len(df) == 0:
         return None
     les = {}
-    for r3, t0, a, L, L0 in zip(*(_common.column(df, k) for k in ("R3", "T0", "A", "lift", "lift_noLES"))):
+    for r3, t0, a, L, L0 in zip(*(column(df, k) for k in ("R3", "T0", "A", "lift", "lift_noLES"))):
         les[(r3, round(t0, 8), a)] = L - L0
     n = 0
     for (R3, T0, A), v in les.items():
@@ -259,9 +252,9 @@ def lift_R3_order(tabs, T0):
         return None
     out = []
     for A in (5, 10, 20):
-        sel = np.isclose(_common.column(df, "T0"), T0) & np.isclose(_common.column(df, "A"), A)
-        L10 = _common.column(df[sel & np.isclose(_common.column(df, "R3"), 10)], "lift")
-        L100 = _common.column(df[sel & np.isclose(_common.column(df, "R3"), 100)], "lift")
+        sel = np.isclose(column(df, "T0"), T0) & np.isclose(column(df, "A"), A)
+        L10 = column(df[sel & np.isclose(column(df, "R3"), 10)], "lift")
+        L100 = column(df[sel & np.isclose(column(df, "R3"), 100)], "lift")
         if L10.size and L100.size:
             out.append(L10[0] > L100[0])
     return bool(all(out)) if out else None
@@ -271,8 +264,8 @@ def n_flipped_slack(tabs, chord):
     df = tabs["runs"]
     if df.empty:
         return None
-    df = df[np.isclose(_common.column(df, "chord", 2.0), chord)
-            & (_common.column(df, "t_reached") >= _groups.T_MIN)]
+    df = df[np.isclose(column(df, "chord", 2.0), chord)
+            & (column(df, "t_reached") >= groups.T_MIN)]
     return _none_if_empty(df, int(_with_groups(df)["flipped_IJ"].sum()) if len(df) else None)
 
 
@@ -282,12 +275,12 @@ def n_not_flipped(tabs, R3, T0, A, tack_time, xi, sigma_min, R1_in=None):
         return None
     sel = np.ones(len(df), dtype=bool)
     for k, v in (("R3", R3), ("T0", T0), ("A", A), ("tack_time", tack_time), ("xi", xi)):
-        sel &= np.isclose(_common.column(df, k), v)
-    sel &= np.nan_to_num(_common.column(df, "sigma", 0.0)) >= sigma_min - 1e-12
-    sel &= np.isclose(np.nan_to_num(_common.column(df, "chord", 2.0), nan=2.0), 2.0)
+        sel &= np.isclose(column(df, k), v)
+    sel &= np.nan_to_num(column(df, "sigma", 0.0)) >= sigma_min - 1e-12
+    sel &= np.isclose(np.nan_to_num(column(df, "chord", 2.0), nan=2.0), 2.0)
     if R1_in is not None:
-        sel &= np.isin(np.round(_common.column(df, "R1"), 8), np.round(R1_in, 8))
-    sel &= _common.column(df, "t_reached") >= _groups.T_MIN
+        sel &= np.isin(np.round(column(df, "R1"), 8), np.round(R1_in, 8))
+    sel &= column(df, "t_reached") >= groups.T_MIN
     d = df[sel]
     if len(d) == 0:
         return None
@@ -300,10 +293,10 @@ def _select(tabs, params):
     df = tabs["runs"]
     if df.empty:
         return df
-    sel = _common.column(df, "t_reached") >= _groups.T_MIN
+    sel = column(df, "t_reached") >= groups.T_MIN
     defaults = {"sigma": 0.0, "chord": 2.0}
     for k, v in params.items():
-        col = _common.column(df, k, defaults.get(k, np.nan))
+        col = column(df, k, defaults.get(k, np.nan))
         if k in defaults:
             col = np.where(np.isnan(col), defaults[k], col)
         vals = np.atleast_1d(np.asarray(v, dtype=float))
@@ -323,10 +316,10 @@ def fastest(tabs, vary, measure, **params):
     d = _select(tabs, params)
     if len(d) < 2:
         return None
-    t = _common.column(d, measure)
+    t = column(d, measure)
     if not np.isfinite(t).any():
         return None
-    return float(_common.column(d, vary)[int(np.nanargmin(t))])
+    return float(column(d, vary)[int(np.nanargmin(t))])
 
 
 def flip_time_order(tabs, vary, **params):
@@ -335,7 +328,7 @@ def flip_time_order(tabs, vary, **params):
     if len(d) < 2:
         return None
     d = d.sort_values(vary)
-    return bool(all(np.all(np.diff(_common.column(d, k)) < 0) for k in TIMES))
+    return bool(all(np.all(np.diff(column(d, k)) < 0) for k in TIMES))
 
 
 def n_table1_agree(tabs):
@@ -383,7 +376,7 @@ def _fmt(v):
 def evaluate(tables, reference=table1.REFERENCE):
     """One dict per claim (the YAML claims, then Table I's 36 cells)."""
     ref = table1.load_reference(reference)
-    tabs = {k: _common.read_table((tables or {}).get(k)) for k in ("runs", "steady", "table1")}
+    tabs = {k: read_table((tables or {}).get(k)) for k in ("runs", "steady", "table1")}
     rows = []
     for c in ref["claims"]:
         fn = globals()[c["check"]]
@@ -416,13 +409,13 @@ def make(tables, out_md, reference=table1.REFERENCE):
              f"{len(rows)} statements: {count['agree']} agree, {count['differ']} differ, "
              f"{count['untested']} untested (no data for them in these tables).", "",
              "Paper values and comparison rules: `config/paper_reference.yaml`; our values: "
-             "`figures/paper_check.py` from runs.csv, steady.csv and table1.csv.", "",
+             "`solver/tables/paper_check.py` from runs.csv, steady.csv and table1.csv.", "",
              "| id | where | statement | paper | ours | rule | verdict |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
         text = str(r["text"]).replace("|", "\\|")
         lines.append(f"| {r['id']} | {r['where']} | {text} | {_fmt(r['paper'])} | "
                      f"{_fmt(r['ours'])} | {r['rule']} | **{r['verdict']}** |")
-    Path(out_md).parent.mkdir(parents=True, exist_ok=True)
-    Path(out_md).write_text("\n".join(lines) + "\n")
+    with atomic_path(out_md) as tmp:
+        tmp.write_text("\n".join(lines) + "\n")
     return rows
