@@ -3,9 +3,10 @@
 Figures never call the solver. A result file is read once with `solver.io.load`
 (read-only); its scalar diagnostics (y_defl, y_dist, t1, t2, t3, flip class, lift,
 kappa_bar ...) come from `solver.diagnostics.summarize`, so that every figure, table and
-report uses the same definitions. What is computed here is only what a plot needs
-beyond that: values at a given alpha (spectral interpolation, `solver.chebyshev.interp`),
-the tangent angle theta(alpha) of one snapshot, time windows and the tack interval.
+report uses the same definitions; so do values at a given alpha, the tangent angle of
+a snapshot and the arc lift. What is computed here is only what a plot needs beyond
+that: time windows, the tack interval and labels. Tables are computed by `solver.tables`
+and read back with `read_table` / `column` (`solver.tables.frame`).
 """
 import logging
 import math
@@ -14,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from solver import chebyshev
+from solver import diagnostics
 from solver import io as sio
 from solver.tables.frame import column, read_table  # noqa: F401  (the figures' table access)
 
@@ -23,14 +24,6 @@ log = logging.getLogger("figures")
 PARAM_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
 PARAM_LABELS = {"R1": "R_1", "R3": "R_3", "T0": "T_0", "A": "A", "tack_time": "\\Delta t",
                 "xi": "\\xi", "sigma": "\\sigma", "chord": "C"}
-
-
-def _diagnostics():
-    try:
-        from solver import diagnostics
-    except ImportError:
-        return None
-    return diagnostics
 
 
 @dataclass
@@ -112,12 +105,11 @@ class Run:
         if self._summary is None:
             self._summary = {k: self.attrs.get(k) for k in PARAM_KEYS if k in self.attrs}
             self._summary.update(status=self.status, t_reached=self.attrs.get("t_reached"))
-            diag = _diagnostics()
-            if diag is not None and self.result is not None:
+            if self.result is not None:
                 try:
                     with np.errstate(all="ignore"), warnings.catch_warnings():
                         warnings.simplefilter("ignore")
-                        self._summary.update(diag.summarize(self.result))
+                        self._summary.update(diagnostics.summarize(self.result))
                 except Exception as exc:  # a figure must still render a bad run
                     log.warning("summarize(%s) failed: %s", self.path, exc)
         return self._summary
@@ -151,25 +143,15 @@ class Run:
         """y(a0, t) for all saved t, spectrally interpolated in alpha (e.g. a0 = -1/2: y_1/4)."""
         if not self.ok:
             return np.empty((0,))
-        diag = _diagnostics()
-        if diag is not None and hasattr(diag, "y_at"):
-            return np.asarray(diag.y_at(self.y, float(a0)), dtype=float).reshape(-1)
-        return chebyshev.interp(self.y, [a0])[:, 0]
+        return np.asarray(diagnostics.y_at(self.y, float(a0)), dtype=float).reshape(-1)
 
     def tangent_angle(self, k):
         """Local tangent angle theta(alpha) (radians) of snapshot k, from d zeta / d alpha."""
-        diag = _diagnostics()
-        if diag is not None and hasattr(diag, "tangent_angle"):
-            return np.asarray(diag.tangent_angle(self.x[k], self.y[k]), dtype=float)
-        D = chebyshev.diff_matrix(self.alpha.size)
-        return np.unwrap(np.angle(D @ (self.x[k] + 1j * self.y[k])))
+        return np.asarray(diagnostics.tangent_angle(self.x[k], self.y[k]), dtype=float)
 
     def tangent_extremum(self, k):
         """(alpha*, theta*) of the interior extremum of theta(alpha) (fig. 8's orange dot)."""
-        diag = _diagnostics()
-        if diag is None or not hasattr(diag, "tangent_extremum"):
-            return float("nan"), float("nan")
-        return diag.tangent_extremum(self.x[k], self.y[k])
+        return diagnostics.tangent_extremum(self.x[k], self.y[k])
 
     def tack_window(self):
         """(start, end) of the tack: where Theta(t) leaves -A, plus tack_time.
@@ -274,22 +256,3 @@ def major_arc_shape(kappa, theta, side=1.0, n=201, chord=2.0):
     w = -w.real + 1j * w.imag
     z = w * np.exp(1j * theta) + (-1.0 + h * np.exp(1j * theta))
     return z.real, z.imag
-
-
-def arc_lift(kappa, A_deg):
-    """Lift on a circular-arc aerofoil of curvature kappa at angle A (paper eq. 18)."""
-    diag = _diagnostics()
-    if diag is not None and hasattr(diag, "arc_lift"):
-        return diag.arc_lift(kappa, A_deg)
-    k = np.asarray(kappa, dtype=float)
-    A = np.radians(A_deg)
-    s = np.sqrt(np.clip(1.0 - k * k, 0.0, None))
-    return 2 * np.pi * (np.sqrt((1 - s) / (1 + s)) * np.cos(A) + np.sin(A))
-
-
-def arc_lift_linear(kappa, A_deg):
-    """Linearised arc lift L = pi (kappa + 2A) (paper eq. 8), A in radians inside."""
-    diag = _diagnostics()
-    if diag is not None and hasattr(diag, "linear_arc_lift"):
-        return diag.linear_arc_lift(kappa, A_deg)
-    return np.pi * (np.asarray(kappa, dtype=float) + 2 * np.radians(A_deg))

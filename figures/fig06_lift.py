@@ -12,6 +12,8 @@ and its linearisation pi (kappa_bar + 2A) of eq. (8) (solid), per A.
 import matplotlib.pyplot as plt
 import numpy as np
 
+from solver.diagnostics import arc_lift, linear_arc_lift
+
 from . import _common, style
 
 AS = (5, 10, 20)
@@ -50,8 +52,8 @@ def make(inputs, tables, output):
                 ax.plot(T0, L0, "--s", color=style.A_COLORS_ALT[A], mfc="none",
                         label=f"$A$={A}°, no LES")
                 axk.plot(kap, L, "o", color=style.A_COLORS[A], label=f"$A$={A}°")
-            axk.plot(kk, _common.arc_lift(kk, A), "--", color=style.A_COLORS[A], lw=0.9)
-            axk.plot(kk, _common.arc_lift_linear(kk, A), "-", color=style.A_COLORS[A], lw=0.9)
+            axk.plot(kk, arc_lift(kk, A), "--", color=style.A_COLORS[A], lw=0.9)
+            axk.plot(kk, linear_arc_lift(kk, A), "-", color=style.A_COLORS[A], lw=0.9)
         d = _dnf(df, R3)
         for A in AS:
             dA = d[np.isclose(_common.column(d, "A"), A)]

@@ -10,6 +10,8 @@ sketched (the minor one is used).
 import matplotlib.pyplot as plt
 import numpy as np
 
+from solver.diagnostics import arc_lift
+
 from . import _common, style
 
 AS = (5, 10, 20)
@@ -40,7 +42,7 @@ def make(inputs, tables, output):
             T0 = np.array([r.param("T0") for r in rs])
             L = np.array([r.value("lift") for r in rs])
             kap = np.array([r.value("kappa_bar") for r in rs])
-            La = np.array([_common.arc_lift(k, A) if np.isfinite(k) else np.nan for k in kap])
+            La = np.array([arc_lift(k, A) if np.isfinite(k) else np.nan for k in kap])
             ax.plot(T0, L, "-o", color=style.A_COLORS[A], label=f"membrane $A$={A}°")
             ax.plot(T0, La, "-^", color=style.A_COLORS_ALT[A], label=f"arc $A$={A}°")
             if A == SHOW_A:
