@@ -14,6 +14,7 @@ import tempfile
 from pathlib import Path
 
 from .numerics import SHEDDING, Numerics
+from .ranges import NUMERICS, PARAMETERS
 
 DEFAULTS = Numerics()
 
@@ -83,43 +84,33 @@ class _Version(argparse.Action):
         parser.exit(0)
 
 
-def _finite(name, lo=None, hi=None, lo_open=False, hi_open=False):
+def _ranged(flag, key):
+    """argparse type of a number flag: in the range of `key` (`solver.ranges`), or a
+    one-line error naming the flag."""
+    rng = (NUMERICS | PARAMETERS)[key]
+
     def conv(text):
         try:
-            v = float(text)
+            v = int(text) if rng.integer else float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if not math.isfinite(v):
-            raise argparse.ArgumentTypeError(f"{name} must be finite, got {text!r}")
-        if lo is not None and (v < lo or (lo_open and v == lo)):
-            raise argparse.ArgumentTypeError(
-                f"{name} must be {'>' if lo_open else '>='} {lo:g}, got {v:g}")
-        if hi is not None and (v > hi or (hi_open and v == hi)):
-            raise argparse.ArgumentTypeError(
-                f"{name} must be {'<' if hi_open else '<='} {hi:g}, got {v:g}")
-        return v
+            kind = "an integer" if rng.integer else "a number"
+            raise argparse.ArgumentTypeError(f"{flag} must be {kind}, got {text!r}") from None
+        try:
+            return rng.check(flag, v)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
     return conv
-
-
-def _int_m(text):
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--m must be an integer, got {text!r}") from None
-    if v < 9 or v > 257:
-        raise argparse.ArgumentTypeError(f"--m must be between 9 and 257, got {v}")
-    return v
 
 
 def _add_numerics(p):
     g = p.add_argument_group("resolution (defaults from the convergence study, docs/convergence.md)")
-    g.add_argument("--m", type=_int_m, default=DEFAULTS.m,
+    g.add_argument("--m", type=_ranged("--m", "m"), default=DEFAULTS.m,
                    help=f"number of Chebyshev-Lobatto nodes on the membrane (default {DEFAULTS.m})")
-    g.add_argument("--dt", type=_finite("--dt", 0, 1, lo_open=True), default=DEFAULTS.dt,
+    g.add_argument("--dt", type=_ranged("--dt", "dt"), default=DEFAULTS.dt,
                    help=f"time step (default {DEFAULTS.dt})")
-    g.add_argument("--delta", type=_finite("--delta", 0, 5, lo_open=True), default=DEFAULTS.delta,
+    g.add_argument("--delta", type=_ranged("--delta", "delta"), default=DEFAULTS.delta,
                    help=f"blob radius of the free vortex sheet far from the trailing edge (default {DEFAULTS.delta})")
-    g.add_argument("--save-dt", type=_finite("--save-dt", 0, None, lo_open=True),
+    g.add_argument("--save-dt", type=_ranged("--save-dt", "save_dt"),
                    default=DEFAULTS.save_dt,
                    help=f"interval between saved steps, a multiple of --dt (default {DEFAULTS.save_dt})")
     g.add_argument("--shedding", choices=SHEDDING, default=DEFAULTS.shedding,
@@ -131,7 +122,7 @@ def _add_numerics(p):
     c.add_argument("--checkpoint", default=None,
                    help="checkpoint file (default: OUTPUT.ckpt); if it exists and matches the "
                         "parameters, the run resumes from it; removed when the run ends")
-    c.add_argument("--checkpoint-every", type=_finite("--checkpoint-every", 0, None, lo_open=True),
+    c.add_argument("--checkpoint-every", type=_ranged("--checkpoint-every", "checkpoint_every"),
                    default=120.0, help="wall-clock seconds between checkpoints (default 120)")
     c.add_argument("--no-checkpoint", action="store_true", help="do not write checkpoints")
 
@@ -147,15 +138,15 @@ def build_parser():
                        description="Ramp Theta(t) = -(1-exp(-(t/5)^3)) A from the flat membrane "
                                    "to --tf, then polish with a direct Newton solve of the steady "
                                    "wake-free equations (converged to 1e-11, docs/method.md).")
-    s.add_argument("--R3", type=_finite("--R3", 0), required=True, help="stretching rigidity R3 >= 0 (eq. 4)")
-    s.add_argument("--T0", type=_finite("--T0", 0), required=True, help="pretension T0 >= 0 (eq. 4)")
-    s.add_argument("--A", type=_finite("--A", -90, 90, True, True), required=True,
+    s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help="stretching rigidity R3 >= 0 (eq. 4)")
+    s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help="pretension T0 >= 0 (eq. 4)")
+    s.add_argument("--A", type=_ranged("--A", "A"), required=True,
                    help="angle of attack A in degrees, |A| < 90 (Theta -> -A)")
-    s.add_argument("--R1", type=_finite("--R1", 0, None, lo_open=True), default=0.1,
+    s.add_argument("--R1", type=_ranged("--R1", "R1"), default=0.1,
                    help="membrane mass R1 > 0 during the ramp (does not affect the steady shape; default 0.1)")
-    s.add_argument("--tf", type=_finite("--tf", 0, None, lo_open=True), default=40.0,
+    s.add_argument("--tf", type=_ranged("--tf", "t_f"), default=40.0,
                    help="end time of the ramp before the steady solve (default 40)")
-    s.add_argument("--bump", type=_finite("--bump", -1, 1), default=0.0,
+    s.add_argument("--bump", type=_ranged("--bump", "bump"), default=0.0,
                    help="initial symmetric bump y = bump (1 - alpha^2); needed at A = 0 to leave the flat state (default 0)")
     s.add_argument("-o", "--output", required=True, help="output HDF5 file")
     _add_numerics(s)
@@ -165,18 +156,18 @@ def build_parser():
                                    "Theta goes from -A to A over --tack-time starting at --ti "
                                    "(appendix A), optionally with overshoot --sigma and slack chord --chord.")
     t.add_argument("--initial", required=True, help="steady result file (python -m solver steady)")
-    t.add_argument("--R1", type=_finite("--R1", 0, None, lo_open=True), required=True, help="membrane mass R1 > 0 (eq. 4)")
-    t.add_argument("--tack-time", type=_finite("--tack-time", 0, None, lo_open=True), required=True,
+    t.add_argument("--R1", type=_ranged("--R1", "R1"), required=True, help="membrane mass R1 > 0 (eq. 4)")
+    t.add_argument("--tack-time", type=_ranged("--tack-time", "tack_time"), required=True,
                    help="duration Delta t > 0 of the tack")
-    t.add_argument("--xi", type=_finite("--xi", -0.43, 0.43, True, True), default=0.0,
+    t.add_argument("--xi", type=_ranged("--xi", "xi"), default=0.0,
                    help="offset xi of the Theta(t) profile, |xi| < 0.43 (appendix A; default 0)")
-    t.add_argument("--sigma", type=_finite("--sigma", 0), default=0.0,
+    t.add_argument("--sigma", type=_ranged("--sigma", "sigma"), default=0.0,
                    help="overshoot sigma >= 0 (appendix A; default 0)")
-    t.add_argument("--chord", type=_finite("--chord", 0, 2, lo_open=True), default=2.0,
+    t.add_argument("--chord", type=_ranged("--chord", "chord"), default=2.0,
                    help="final chord C in (0, 2]; C < 2 is the slack sail of sec. 7 (default 2)")
-    t.add_argument("--ti", type=_finite("--ti", 0), default=5.0,
+    t.add_argument("--ti", type=_ranged("--ti", "t_i"), default=5.0,
                    help="start t_i of the tack (or of the chord shortening when --chord < 2; default 5)")
-    t.add_argument("--tf", type=_finite("--tf", 0, None, lo_open=True), default=500.0,
+    t.add_argument("--tf", type=_ranged("--tf", "t_f"), default=500.0,
                    help="final time (default 500)")
     t.add_argument("-o", "--output", required=True, help="output HDF5 file")
     _add_numerics(t)

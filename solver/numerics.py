@@ -2,9 +2,10 @@
 
 The defaults are those chosen by the convergence study (docs/convergence.md).
 """
+import math
 from dataclasses import asdict, dataclass
 
-import numpy as np
+from .ranges import NUMERICS
 
 SHEDDING = ("point", "segment")
 
@@ -27,18 +28,14 @@ class Numerics:
     shedding: str = "point"     # newest vorticity: "point" (blob at the TE) or "segment"
 
     def validate(self):
-        if int(self.m) != self.m or self.m < 9:
-            raise ValueError(f"m must be an integer >= 9, got {self.m}")
-        for name in ("dt", "delta", "save_dt", "newton_tol", "wake_eps"):
-            v = getattr(self, name)
-            if not np.isfinite(v) or v <= 0:
-                raise ValueError(f"{name} must be > 0, got {v}")
+        for name, rng in NUMERICS.items():
+            rng.check(name, getattr(self, name))
         if self.shedding not in SHEDDING:
             raise ValueError(f"shedding must be one of {', '.join(SHEDDING)}, got {self.shedding!r}")
         if self.save_dt < self.dt * (1 - 1e-12):
             raise ValueError(f"save_dt ({self.save_dt}) must be >= dt ({self.dt})")
         n = self.save_dt / self.dt
-        if abs(n - round(n)) > 1e-9 * n:
+        if not math.isfinite(n) or abs(n - round(n)) > 1e-9 * n:   # a tiny dt overflows n
             raise ValueError(f"save_dt ({self.save_dt}) must be a multiple of dt ({self.dt})")
         return self
 

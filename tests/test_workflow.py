@@ -275,12 +275,13 @@ def test_schema_rejects_bad_values_naming_the_key(path, value, name):
 
 @settings(max_examples=40, deadline=None)
 @given(st.one_of(st.text(max_size=5), st.booleans(), st.lists(st.integers(), max_size=2),
-                 st.integers(max_value=4), st.floats(allow_nan=True)))
+                 st.integers(), st.floats(allow_nan=True)))
 def test_schema_rejects_any_bad_m(value):
     from snakemake.exceptions import WorkflowError
 
-    if (isinstance(value, (int, float)) and not isinstance(value, bool)
-            and value == value and value >= 5 and float(value).is_integer()):
+    from solver.ranges import NUMERICS
+
+    if NUMERICS["m"].contains(value):
         return                                      # a valid m (JSON Schema: 33.0 is an integer)
     with pytest.raises(WorkflowError, match="m"):
         validate(_with(PAPER, ("numerics", "m"), value))

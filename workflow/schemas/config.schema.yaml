@@ -91,12 +91,12 @@ properties:
     type: object
     additionalProperties: false
     required: [m, dt, delta, save_dt]
-    description: numerical resolution, passed to every solver run
+    description: numerical resolution, passed to every solver run; bounds as in solver/ranges.py (tests/test_ranges.py)
     properties:
-      m: {type: integer, minimum: 5, maximum: 1025, description: Chebyshev-Lobatto nodes}
+      m: {type: integer, minimum: 9, maximum: 257, description: Chebyshev-Lobatto nodes}
       dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: time step}
-      delta: {type: number, exclusiveMinimum: 0, maximum: 2, description: blob radius of the free sheet}
-      save_dt: {type: number, exclusiveMinimum: 0, maximum: 100, description: saving interval (a multiple of dt)}
+      delta: {type: number, exclusiveMinimum: 0, maximum: 5, description: blob radius of the free sheet}
+      save_dt: {type: number, exclusiveMinimum: 0, description: saving interval (a multiple of dt)}
       shedding: {type: string, enum: [point, segment], default: point, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model> unless it is point"}
   steady:
     type: object
