@@ -1,9 +1,8 @@
 """Output files written atomically, and values made plain for JSON, CSV and attributes.
 
-Every file the package writes (result files, checkpoints, tables) goes through
-`atomic_path`, so a reader sees either the previous file or the complete new one, never a
-partial one (docs/reliability.md). Every value read back from HDF5 or printed as JSON goes
-through `plain`.
+Result files and tables are written through `atomic_path`, so a reader sees either the
+previous file or the complete new one, never a partial one (docs/reliability.md). Values
+read back from HDF5 attributes, printed as JSON or put in a table go through `plain`.
 """
 import math
 import os
