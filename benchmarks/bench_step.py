@@ -1,14 +1,16 @@
 """Benchmark: time per step against m and the number of live wake elements, and the wall
 time of one full tack (t_f = 500) at the default resolution.
 
-    python benchmarks/bench_step.py [--full] [--m 17 33 65]
+    python benchmarks/bench_step.py [--full] [--m 17 33 65] [--write-docs]
 
-Prints plain numbers (no assertions). Numbers go into docs/performance.md.
+Prints the machine and plain numbers (no assertions); --write-docs also rewrites the
+`bench_step` table of docs/performance.md with them.
 """
 import argparse
-import platform
 import time
+from pathlib import Path
 
+from _machine import machine, print_machine, write_block
 
 from solver.api import simulate_steady, simulate_tack
 from solver.kinematics import Tack
@@ -45,12 +47,19 @@ def main():
     p.add_argument("--m", type=int, nargs="+", default=[17, 33, 49])
     p.add_argument("--full", action="store_true", help="also time one full t_f = 500 tack")
     p.add_argument("--t-run", type=float, default=30.0, help="simulated time per m (default 30)")
+    p.add_argument("--write-docs", action="store_true",
+                   help="rewrite the bench_step table in docs/performance.md")
     args = p.parse_args()
-    print(f"# machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
+    print_machine()
     print("# m   t      live_wake  ms/step  newton_its/step")
+    table = [f"`python benchmarks/bench_step.py --m {' '.join(map(str, args.m))} "
+             f"--t-run {args.t_run:g}{' --full' if args.full else ''}` on {machine()}:", "",
+             f"| m | live wake at t = {args.t_run:g} | ms/step | Newton iterations/step |",
+             "|---|---|---|---|"]
     for m in args.m:
         for t, nw, ms, its in per_step(m, args.t_run):
             print(f"{m:4d} {t:6.1f} {nw:8d} {ms:9.3f} {its:8.2f}")
+        table.append(f"| {m} | {nw} | {ms:.2f} | {its:.2f} |")
     if args.full:
         num = Numerics()
         st = steady_shape(num.m)
@@ -61,6 +70,13 @@ def main():
         print(f"# full tack t_f=500 (m={num.m}, dt={num.dt}): status {r.attrs['status']}, "
               f"wall {wall:.1f} s, final live wake {int(r.series['n_wake'][-1])}, "
               f"{r.attrs['n_steps'] / wall:.0f} steps/s")
+        table += ["", f"One full tack to t_f = 500 (m = {num.m}, dt = {num.dt}, "
+                  f"{r.attrs['n_steps']} steps, status {r.attrs['status']}): wall {wall:.1f} s, "
+                  f"{r.attrs['n_steps'] / wall:.0f} steps/s, live wake at t = 500: "
+                  f"{int(r.series['n_wake'][-1])}."]
+    if args.write_docs:
+        write_block(Path(__file__).resolve().parents[1] / "docs" / "performance.md",
+                    "bench_step", "\n".join(table))
 
 
 if __name__ == "__main__":

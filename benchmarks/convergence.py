@@ -13,6 +13,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from _machine import print_machine
 from solver import diagnostics as dg
 from solver.api import simulate_steady, simulate_tack
 from solver.numerics import Numerics
@@ -34,6 +35,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--tf", type=float, default=50.0, help="tack final time (default 50)")
     args = p.parse_args()
+    print_machine()
     base = Numerics()
     print(f"Default resolution: m = {base.m}, dt = {base.dt}, delta = {base.delta}, "
           f"wake_eps = {base.wake_eps}, taper = {base.taper}, delta0 = {base.delta0_ratio} dt\n")

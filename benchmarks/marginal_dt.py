@@ -17,6 +17,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from _machine import print_machine
 from solver import diagnostics as dg
 from solver.api import simulate_steady, simulate_tack
 from solver.numerics import SHEDDING, Numerics
@@ -47,6 +48,7 @@ def main():
     p.add_argument("--shedding", choices=SHEDDING, default=Numerics.shedding,
                    help="model of the newest shed vorticity (default %(default)s)")
     args = p.parse_args()
+    print_machine()
     base = Numerics(shedding=args.shedding)
     runs = {f"dt = {dt:g}": run(replace(base, dt=dt), args.tf) for dt in (0.02, 0.01, 0.005, 0.0025)}
     for m in (65, 97):

@@ -1,4 +1,4 @@
-"""Wagner impulsive start: L(t)/(2 pi sin A) against the exact Phi(t) (DESIGN sec. 4),
+"""Wagner impulsive start: L(t)/(2 pi sin A) against the exact Phi(t) of Theodorsen's function,
 for several regularisations and time steps. Prints a markdown table (docs/validation.md).
 
     python benchmarks/wagner_table.py
@@ -7,6 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from _machine import print_machine
 from solver import chebyshev as ch
 from solver.numerics import Numerics
 from solver.runner import run, stack
@@ -25,6 +26,7 @@ def phi(num, A_deg=2.0, t_end=20.0):
 
 
 def main():
+    print_machine()
     base = Numerics(save_dt=0.1)
     cases = [
         ("default", base),
