@@ -6,8 +6,8 @@ preset: paper
 results_dir: results
 
 # Numerical resolution, passed to every solver run (--m --dt --delta --save-dt).
-# Paper's method (JFM 2020) does not state them; values follow DESIGN.md sec. 3 and the
-# convergence study of docs/method.md.
+# The paper's method (JFM 2020) does not state them; the values come from the convergence
+# study of docs/convergence.md.
 numerics:
   m: 49          # Chebyshev-Lobatto nodes (docs/convergence.md)
   dt: 0.01       # time step
@@ -15,7 +15,7 @@ numerics:
   save_dt: 0.1   # saving interval (a multiple of dt)
   shedding: point  # newest shed vorticity: point (blob at the TE) or segment (docs/convergence.md)
 
-# Steady runs (ramp of eq. 10, eta = 5): figs. 2, 4, 5, 6, 18 and the initial shapes of every tack.
+# Steady runs (ramp of eq. (13), eq:transientVartheta, eta = 5): figs. 2, 4, 5, 6, 18 and the initial shapes of every tack.
 steady:
   R1: 0.1        # "R1 is fixed at 10^-1 but does not affect the steady shapes"
   tf: null       # final time of the ramp run; null = solver default
@@ -35,7 +35,7 @@ tack:
   t_i: 5
   t_f: 500
 
-# The tacking sweep of sec. 5: 5 x 2 x 3 x 3 x 2 x 3 = 540 runs from 18 steady shapes.
+# The tacking sweep of sec. 4: 5 x 2 x 3 x 3 x 2 x 3 = 540 runs from 18 steady shapes.
 sweeps:
   - name: paper
     R1: [0.01, 0.1, 1, 10, 100]

@@ -1,4 +1,4 @@
-# Figure spec (issue 5): for every paper item, its panels and the run specs taken from the
+# Figure spec: for every paper item, its panels and the run specs taken from the
 # captions, plus the tables it reads. Contract: docs/interfaces.md; figures: docs/figures.md.
 # A panel maps to an ORDERED list of run specs; the quick preset builds only the first run
 # of each panel, and every module works with that. Tack spec: R1, R3, T0, A (deg),
@@ -404,7 +404,7 @@ fig17:
   panels: {}
   tables: []
 
-# Fig. 18 (appendix B): steady lift vs T0 against the circular-arc lift (eq. 18); shapes vs arcs at T0 = 0.01, 0.1, 1
+# Fig. 18 (appendix B): steady lift vs T0 against the circular-arc lift (eq. (B2), eq:liftBatchelor); shapes vs arcs at T0 = 0.01, 0.1, 1
 fig18:
   module: fig18_arc_lift
   panels:

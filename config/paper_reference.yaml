@@ -120,7 +120,7 @@ claims:
     check: table1_monotonicity_violations
     compare: exact
   - id: n_initial_shapes
-    where: "sec. 4 / DESIGN sec. 1 (the conclusions say 30; 2 x 3 x 3 = 18)"
+    where: "sec. 4 (the conclusions say 30; 2 x 3 x 3 = 18)"
     text: "steady shapes ... that we then use as the initial membrane shapes"
     paper: 18
     check: n_initial_shapes

@@ -295,7 +295,7 @@ def major_arc_shape(kappa, theta, side=1.0, n=201, chord=2.0):
 
 
 def arc_lift(kappa, A_deg):
-    """Lift on a circular-arc aerofoil of curvature kappa at angle A (paper eq. 18)."""
+    """Lift on a circular-arc aerofoil of curvature kappa at angle A, eq. (B2), eq:liftBatchelor."""
     diag = _diagnostics()
     if diag is not None and hasattr(diag, "arc_lift"):
         return diag.arc_lift(kappa, A_deg)
@@ -306,7 +306,7 @@ def arc_lift(kappa, A_deg):
 
 
 def arc_lift_linear(kappa, A_deg):
-    """Linearised arc lift L = pi (kappa + 2A) (paper eq. 8), A in radians inside."""
+    """Linearised arc lift L = pi (kappa + 2A), eq. (14), eq:linearLiftBatchelor; A in radians inside."""
     diag = _diagnostics()
     if diag is not None and hasattr(diag, "linear_arc_lift"):
         return diag.linear_arc_lift(kappa, A_deg)

@@ -6,8 +6,8 @@ squares: yellow, orange, red); superposed in grayscale, the final lifts of the t
 that did not flip (DNF, runs.csv: flip == 'not_flipped', usable runs only), circles with
 suction and squares without, gray for A = 5 deg, black for 10 deg, dark gray for 20 deg.
 (c) R3 = 10, (d) R3 = 100: lift (with suction) versus the curvature kappa_bar of the
-closest circular arc (dots), the exact arc lift of eq. (18) (dashed, up to kappa_bar = 1)
-and its linearisation pi (kappa_bar + 2A) of eq. (8) (solid), per A.
+closest circular arc (dots), the exact arc lift of eq. (B2), eq:liftBatchelor (dashed, up to kappa_bar = 1) and its
+linearisation pi (kappa_bar + 2A) of eq. (14), eq:linearLiftBatchelor (solid), per A.
 """
 import matplotlib.pyplot as plt
 import numpy as np
@@ -69,7 +69,7 @@ def make(inputs, tables, output):
         axk.set_xlabel(r"$\bar\kappa$")
         axk.set_ylabel("lift")
         axk.set_xlim(0, 1.02)
-        axk.set_title(f"$R_3$ = {R3}: dashed eq. (18), solid $\\pi(\\bar\\kappa+2A)$", fontsize=7)
+        axk.set_title(f"$R_3$ = {R3}: dashed eq. (B2), solid eq. (14) $\\pi(\\bar\\kappa+2A)$", fontsize=7)
         axk.legend(fontsize=6)
     for ax, lab in zip(axs.ravel(), "abcd"):
         style.panel_label(ax, f"({lab})")

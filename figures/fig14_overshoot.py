@@ -2,8 +2,8 @@
 
 Rows (a)-(d): R1 = 0.01, 0.1, 1, 10; columns sigma = 0, 0.2, 0.4, 0.6 (R3 = 100, A = 5 deg,
 tack_time 10, xi 0). y(alpha,t) maps over t in [2, 70]. Bottom: six snapshot sequences,
-numbered as on the maps: 1 (R1, sigma) = (0.1, 0), 2 (0.1, 0.2) (the caption's "1.2" read
-as 0.2, DESIGN sec. 5), 3-6 R1 = 0.01, 0.1, 1, 10 with sigma = 0.4.
+numbered as on the maps: 1 (R1, sigma) = (0.1, 0), 2 (0.1, 0.2) (the caption's "1.2" is
+the height 1 + sigma of the centre spline points), 3-6 R1 = 0.01, 0.1, 1, 10 with sigma = 0.4.
 """
 import matplotlib.pyplot as plt
 

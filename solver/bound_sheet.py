@@ -1,8 +1,8 @@
-"""Bound vortex sheet on the membrane: kinematic condition (eq. 7), Kutta and Kelvin.
+"""Bound vortex sheet on the membrane: kinematic condition (eq. (6), eq:kinematic), Kutta and Kelvin.
 
 The circulation density per unit alpha is g = gamma ds/dalpha = q(alpha)/sqrt(1-alpha^2),
 q a polynomial of degree m-2 given by its nodal values q_j (the inverse-square-root
-leading-edge singularity is built in). The Cauchy principal value of eq. (7) is analytic,
+leading-edge singularity is built in). The Cauchy principal value of eq. (6) is analytic,
 (1/pi) PV int T_k/((t-x) sqrt(1-t^2)) dt = U_{k-1}(x) (matrix P); the smooth remainder
 1/(zeta_i - zeta_j) - 1/(zeta_a,i (alpha_i - alpha_j)) is integrated by Gauss-Chebyshev-
 Lobatto quadrature (weights w_j). Unknowns: q_0..q_{m-1} and, when unsteady, the
@@ -41,7 +41,7 @@ def remainder_matrix(Z, Za, Zaa, inv_da, R):
 def assemble(sa, nhat, R, P, wcheb, top, Zt, W, Kn, kelvin_rhs, unsteady, A, b):
     """Linear system A x = b for x = (q_0..q_{m-1}[, Gamma_new]).
 
-    Rows 0..m-3: no penetration (eq. 7) at the interior nodes; row m-2: Kutta (q(1) = 0,
+    Rows 0..m-3: no penetration (eq. (6), eq:kinematic) at the interior nodes; row m-2: Kutta (q(1) = 0,
     bounded gamma at the trailing edge); row m-1: the T_{m-1} coefficient of q vanishes
     (it is invisible at the collocation nodes); row m: Kelvin, sum_j w_j q_j + Gamma_new
     = -(free-sheet circulation). Kn[i] is the conjugate velocity of a unit element at
@@ -72,7 +72,7 @@ def assemble(sa, nhat, R, P, wcheb, top, Zt, W, Kn, kelvin_rhs, unsteady, A, b):
 
 @jit
 def mean_tangential_velocity(shat, R, wcheb, q, W, Kn, gnew, mu):
-    """mu_i = Re(shat_i (1 + bound + free)) (eq. 10). The PV part of the bound sheet is
+    """mu_i = Re(shat_i (1 + bound + free)) (eq. (8), eq:mu). The PV part of the bound sheet is
     purely normal (it is i times a real number over ds/dalpha), so only the smooth
     remainder enters."""
     m = shat.size

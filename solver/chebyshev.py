@@ -106,7 +106,7 @@ def pv_matrix(m):
     """P with (P q)_i = sum_k c_k U_{k-1}(alpha_i) at all nodes, c = to_coeffs(q).
 
     The identity (1/pi) PV int T_k(t)/((t-x) sqrt(1-t^2)) dt = U_{k-1}(x) (U_{-1} = 0)
-    makes the Cauchy principal value of the bound sheet analytic (DESIGN sec. 3).
+    makes the Cauchy principal value of the bound sheet analytic.
     """
     a = nodes(m)
     U = np.zeros((m, m))  # U[i, k] = U_{k-1}(a_i)

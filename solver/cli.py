@@ -143,12 +143,12 @@ def build_parser():
     p.add_argument("--version", action=_Version)
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    s = sub.add_parser("steady", help="steady shape: ramp of eq. (10) from the flat state, then a direct steady solve",
+    s = sub.add_parser("steady", help="steady shape: ramp of eq. (13), eq:transientVartheta, from the flat state, then a direct steady solve",
                        description="Ramp Theta(t) = -(1-exp(-(t/5)^3)) A from the flat membrane "
                                    "to --tf, then polish with a direct Newton solve of the steady "
                                    "wake-free equations (converged to 1e-11, docs/method.md).")
-    s.add_argument("--R3", type=_finite("--R3", 0), required=True, help="stretching rigidity R3 >= 0 (eq. 4)")
-    s.add_argument("--T0", type=_finite("--T0", 0), required=True, help="pretension T0 >= 0 (eq. 4)")
+    s.add_argument("--R3", type=_finite("--R3", 0), required=True, help="stretching rigidity R3 >= 0 (eq. (4), eq:membrane)")
+    s.add_argument("--T0", type=_finite("--T0", 0), required=True, help="pretension T0 >= 0 (eq. (4), eq:membrane)")
     s.add_argument("--A", type=_finite("--A", -90, 90, True, True), required=True,
                    help="angle of attack A in degrees, |A| < 90 (Theta -> -A)")
     s.add_argument("--R1", type=_finite("--R1", 0, None, lo_open=True), default=0.1,
@@ -165,7 +165,7 @@ def build_parser():
                                    "Theta goes from -A to A over --tack-time starting at --ti "
                                    "(appendix A), optionally with overshoot --sigma and slack chord --chord.")
     t.add_argument("--initial", required=True, help="steady result file (python -m solver steady)")
-    t.add_argument("--R1", type=_finite("--R1", 0, None, lo_open=True), required=True, help="membrane mass R1 > 0 (eq. 4)")
+    t.add_argument("--R1", type=_finite("--R1", 0, None, lo_open=True), required=True, help="membrane mass R1 > 0 (eq. (4), eq:membrane)")
     t.add_argument("--tack-time", type=_finite("--tack-time", 0, None, lo_open=True), required=True,
                    help="duration Delta t > 0 of the tack")
     t.add_argument("--xi", type=_finite("--xi", -0.43, 0.43, True, True), default=0.0,
@@ -173,7 +173,7 @@ def build_parser():
     t.add_argument("--sigma", type=_finite("--sigma", 0), default=0.0,
                    help="overshoot sigma >= 0 (appendix A; default 0)")
     t.add_argument("--chord", type=_finite("--chord", 0, 2, lo_open=True), default=2.0,
-                   help="final chord C in (0, 2]; C < 2 is the slack sail of sec. 7 (default 2)")
+                   help="final chord C in (0, 2]; C < 2 is the slack sail of sec. VII (default 2)")
     t.add_argument("--ti", type=_finite("--ti", 0), default=5.0,
                    help="start t_i of the tack (or of the chord shortening when --chord < 2; default 5)")
     t.add_argument("--tf", type=_finite("--tf", 0, None, lo_open=True), default=500.0,

@@ -20,7 +20,7 @@ from . import chebyshev
 
 #: Runs that stopped before this time are excluded from statistics (paper sec. 4).
 T_MIN_USABLE = 150.0
-#: Flip-time thresholds of t2 and t3 (paper, after eq. (12)).
+#: Flip-time thresholds of t2 and t3 (paper, after eq. (16), eq:flipTimeRatio).
 UPSILON_T2, UPSILON_T3 = 1e-2, 1e-3
 FLIPPED, NOT_FLIPPED, INDETERMINATE = "flipped", "not_flipped", "indeterminate"
 
@@ -147,7 +147,7 @@ def y_at(y, a):
 
 
 def y_quarter(y):
-    """y_1/4(t) = y(-1/2, t) (paper sec. 6.1, fig. 11)."""
+    """y_1/4(t) = y(-1/2, t) (paper sec. VI A, fig. 11)."""
     return y_at(y, -0.5)
 
 
@@ -230,7 +230,7 @@ def kappa_bar(x, y):
 
 
 def arc_lift(kappa_bar, A):
-    """Exact lift of a circular-arc airfoil, paper eq. (18) (label eq:liftBatchelor).
+    """Exact lift of a circular-arc airfoil, eq. (B2), eq:liftBatchelor.
 
     L = 2 pi [ ((1 - sqrt(1-k^2)) / (1 + sqrt(1-k^2)))^(1/2) cos A + sin A ],
     evaluated as 2 pi (h cos A + sin A) with h = k / (1 + sqrt(1-k^2)) (the same number,
@@ -246,7 +246,7 @@ def arc_lift(kappa_bar, A):
 
 
 def linear_arc_lift(kappa_bar, A):
-    """Linearised arc lift L_l = pi (kappa_bar + 2A), paper eq. (8) (eq:linearLiftBatchelor).
+    """Linearised arc lift L_l = pi (kappa_bar + 2A), eq. (14), eq:linearLiftBatchelor.
 
     A in degrees (converted to radians inside the formula).
     """
@@ -271,13 +271,13 @@ def _window_mean(t, f, t_start):
 
 
 def y_dist_integrand(x, y, y0):
-    """(1/2) int |y(alpha, t) + y(alpha, t0)| ds/dalpha d alpha per frame (eq. (11))."""
+    """(1/2) int |y(alpha, t) + y(alpha, t0)| ds/dalpha d alpha per frame (eq. (15), eq:ydist)."""
     w = _ops(_m(x))[1]
     return 0.5 * ((np.abs(np.asarray(y, float) + np.asarray(y0, float)) * stretch(x, y)) @ w)
 
 
 def y_dist(t, x, y):
-    """Distance from the flipped state, paper eq. (11) (label eq:ydist).
+    """Distance from the flipped state, eq. (15), eq:ydist.
 
     y_dist = (1/(t_f/2)) int_{t_f/2}^{t_f} (1/2) int |y(alpha,t) + y(alpha,t0)| ds/dalpha
     d alpha dt / |y(1, t0)|, with t0 = t[0], t_f = t[-1] (the run's own last time), the
@@ -295,7 +295,7 @@ def y_dist(t, x, y):
 
 
 def upsilon(y):
-    """Upsilon(t), paper eq. (12) (label eq:flipTimeRatio), relative to the last frame.
+    """Upsilon(t), eq. (16), eq:flipTimeRatio, relative to the last frame.
 
     Upsilon = int (y(a,t_f) - y(a,t))^2 da / int (2 y(a,t_f))^2 da (Clenshaw-Curtis).
     NaN everywhere when y(., t_f) = 0.

@@ -1,6 +1,6 @@
-"""Pressure jump (eq. 9) and forces (appendix C, eqs. C1-C5).
+"""Pressure jump (eq. (7), eq:pressure) and forces (appendix C, eqs. (C1)-(C6)).
 
-Eq. (9) is d[p]/dalpha = d_t g + d_alpha(gamma (mu - tau)) with g = gamma ds/dalpha,
+Eq. (7) is d[p]/dalpha = d_t g + d_alpha(gamma (mu - tau)) with g = gamma ds/dalpha,
 because d_alpha tau - nu kappa ds/dalpha = d_t(ds/dalpha). We integrate it from the
 leading edge:
     [p](alpha) = d_t Gamma(alpha) + (mu - tau) gamma,   Gamma(alpha) = int_{-1}^{alpha} g.
@@ -29,10 +29,11 @@ def pressure_jump(Gt, mu, tau, q, sq, sa, p, ps):
 
 @jit
 def forces(ps, nhat, shat, sa, wcheb, q):
-    """(F, F_noLES) as complex numbers drag + i lift (eq. C5).
+    """(F, F_noLES) as complex numbers drag + i lift (eq. (C5), eq:ftot).
 
     Pressure part: int -[p] nhat ds/dalpha dalpha = sum_j w_j (-ps_j nhat_j sa_j) with the
-    Gauss-Chebyshev-Lobatto weights (eq. C4). Leading-edge suction (eq. C3 in arc-length
+    Gauss-Chebyshev-Lobatto weights (alpha = -cos phi, as in eq. (C5)). Leading-edge suction
+    (eq. (C4), eq:FLES, in arc-length
     form): gamma ~ c/sqrt(s) near the LE with c^2 = q_0^2/(2 sa_0), F_LES = -(pi/4) c^2 shat_0
     = -(pi/8) q_0^2/sa_0 shat_0, which is the paper's -(pi/8) v_{-1}^2 shat_{-1} at sa = 1.
     """

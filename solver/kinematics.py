@@ -1,14 +1,14 @@
 """Prescribed trailing-edge kinematics: the steady ramp and the tacking manoeuvre.
 
 The leading edge is fixed at zeta(-1, t) = -1; the trailing edge sits at
-zeta(1, t) = -1 + C(t) exp(i Theta(t))  (paper eqs. bc_LE/bc_TE and, for the slack sail,
-eqs. slackBC-bc_TE_endshort, i.e. eqs. (14)-(17) of the issue's numbering).
+zeta(1, t) = -1 + C(t) exp(i Theta(t))  (eqs. (11)-(12), eq:bc_LE/eq:bc_TE and, for the
+slack sail, eqs. (17)-(20), eq:slackBC-eq:bc_TE_endshort).
 
-* `Ramp`: Theta(t) = -(1 - exp(-(t/eta)^3)) A, chord 2 (paper eq. (10),
-  label eq:transientVartheta).
+* `Ramp`: Theta(t) = -(1 - exp(-(t/eta)^3)) A, chord 2 (eq. (13), eq:transientVartheta).
 * `Tack`: Theta = -A before the tack, +A after it, and during it the smoothed MATLAB
-  `spaps` profile of appendix A (eqs. xLCR, yXi, the delta_B blend and shiftyhatB),
-  optionally with the overshoot sigma and a slack chord C < 2 (section 7, eq. slackChord).
+  `spaps` profile of appendix A (eqs. (A1)-(A5): eq:xLCR, eq:yXi, the delta_B blend (A4)
+  and eq:shiftyhatB), optionally with the overshoot sigma (A6) and a slack chord C < 2
+  (section VII, eq. (18), eq:slackChord).
 
 A is given in DEGREES at the API (as in the HDF5 attribute and the CLI); every angle
 returned (Theta, Theta', Theta'') is in RADIANS. All evaluation methods are vectorised
@@ -60,10 +60,11 @@ def _out(t, v):
 def spline_targets(xi=0.0, sigma=0.0):
     """The 45 spaps data points (t_hat_j, Theta_hat_j) and weights w_j (appendix A).
 
-    t_hat_j = {t_L, t_C + (0.5 - xi), t_R} (eq. xLCR); Theta_hat_j = {0..0,
-    t_C + (0.5 + xi), 1..1} (eq. yXi) for sigma = 0, and {0..0, 1 + sigma + t_C, 1..1}
-    for sigma > 0 (overshoot: the centre points sit sigma above 1, DESIGN sec. 5; the
-    centre abscissae keep the xi offset). Weights 10 (21 left), 1 (3 centre), 10 (21 right).
+    t_hat_j = {t_L, t_C + (0.5 - xi), t_R} (eqs. (A1)-(A2), eq:xLCR); Theta_hat_j = {0..0,
+    t_C + (0.5 + xi), 1..1} (eq. (A3), eq:yXi) for sigma = 0, and {0..0, 1 + sigma + t_C,
+    1..1} for sigma > 0 (overshoot: the text says the centre points sit sigma above 1, so
+    eq. (A6)'s t_C + sigma is read as 1 + sigma + t_C; the centre abscissae keep the xi
+    offset). Weights 10 (21 left), 1 (3 centre), 10 (21 right).
     """
     x = np.concatenate([_T_L, _T_C + (0.5 - xi), _T_R])
     if sigma > 0.0:
@@ -240,7 +241,7 @@ class _Kinematics:
 
 
 class Ramp(_Kinematics):
-    """Steady-state ramp, paper eq. (10): Theta(t) = -(1 - exp(-(t/eta)^3)) A, chord 2.
+    """Steady-state ramp, eq. (13), eq:transientVartheta: Theta(t) = -(1 - exp(-(t/eta)^3)) A, chord 2.
 
     A in degrees; Theta = 0 for t <= 0.
     """
@@ -279,10 +280,10 @@ class Tack(_Kinematics):
       chord (final distance C between the ends, 0 < C <= 2).
 
     Theta(t) = -A for t <= tack_start, +A for t >= tack_end, and in between
-    Theta = 2 A Theta_hat(t_hat) - A (eq. shiftyhatB), t = tack_start + t_hat tack_time.
+    Theta = 2 A Theta_hat(t_hat) - A (eq. (A5), eq:shiftyhatB), t = tack_start + t_hat tack_time.
     Without slack tack_start = t_i. With chord < 2 the chord goes 2 -> C linearly over
     t_s = 10 from t_I = t_i, rests 1 time unit, and the tack starts at t_i + t_s + 1
-    (section 7, eqs. slackChord, bc_TE_endshort).
+    (section VII, eqs. (18)-(20), eq:slackChord-eq:bc_TE_endshort).
     """
 
     def __init__(self, A, tack_time, xi=0.0, sigma=0.0, t_i=5.0, chord=2.0):

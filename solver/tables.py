@@ -1,4 +1,4 @@
-"""Result tables of the workflow (issue 4): one CSV row per run.
+"""Result tables of the workflow: one CSV row per run.
 
 `runs.csv` has one row per tack run, `steady.csv` one row per steady run; both are built
 from `solver.diagnostics.summarize(solver.io.load(path))` (keys in docs/interfaces.md).

@@ -1,6 +1,6 @@
 """Free vortex sheet (wake): regularised point vortices shed from the trailing edge.
 
-Velocities are returned as complex conjugates u - i v (the paper's convention, eq. 6).
+Velocities are returned as complex conjugates u - i v (the paper's convention, eq. (5)).
 A Krasny blob of radius delta regularises the kernel:
     u - i v = Gamma conj(z - z0) / (2 pi i (|z - z0|^2 + delta^2)).
 Elements are stored oldest first; the newest (just shed) element is last.

@@ -1,5 +1,4 @@
-"""Bad input everywhere (issue 7 point 4, issue 2 "Bad input"), and physics failure vs.
-crash (issue 7 point 3).
+"""Bad input everywhere, and physics failure vs. crash.
 
 Bad input: one line on stderr, starting with "error:", naming the offending parameter,
 exit status 2, and no file written. Physics failure: status 'failed' in the file, with

@@ -74,14 +74,14 @@ def test_arc_lift_limits(A):
     assert dg.arc_lift(0.0, A) == pytest.approx(2 * math.pi * math.sin(Ar), abs=1e-15)
     assert dg.arc_lift(1e-9, A) == pytest.approx(2 * math.pi * math.sin(Ar), abs=1e-8)
     assert dg.arc_lift(1.0, A) == pytest.approx(2 * math.pi * (math.cos(Ar) + math.sin(Ar)))
-    for k in (0.1, 0.5, 0.9):                                # the literal form of eq. (18)
+    for k in (0.1, 0.5, 0.9):                                # the literal form of eq. (B2)
         s = math.sqrt(1 - k * k)
         lit = 2 * math.pi * (math.sqrt((1 - s) / (1 + s)) * math.cos(Ar) + math.sin(Ar))
         assert dg.arc_lift(k, A) == pytest.approx(lit, rel=1e-13)
 
 
 def test_arc_lift_sagitta_form_and_linearisation():
-    # sagitta h: kappa = 2h/(1+h^2) and L = 2 pi (h cos A + sin A) (DESIGN sec. 4)
+    # sagitta h: kappa = 2h/(1+h^2) and L = 2 pi (h cos A + sin A), chord 2
     h, A = 0.1, 5.0
     k = 2 * h / (1 + h * h)
     Ar = math.radians(A)

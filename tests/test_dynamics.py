@@ -11,7 +11,7 @@ from solver.runner import run, stack
 from solver.simulation import Simulation
 from solver.steady import steady_solve
 
-# Wagner's function (t in half-chords), exact values from Theodorsen's function (DESIGN sec. 4)
+# Wagner's function (t in half-chords), exact values from Theodorsen's function
 WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
 
 
@@ -141,7 +141,7 @@ def test_tack_run_flips_sign_of_trailing_edge_and_records(steady_small):
 
 @pytest.mark.parametrize("T0,grows", [(1.5, True), (2.0, False)])
 def test_static_divergence_at_zero_angle(T0, grows):
-    """Flat membrane at A = 0 is unstable below T0* = 1.7275 (DESIGN sec. 4)."""
+    """Flat membrane at A = 0 is unstable below T0* = 1.7275 (linear theory; the paper: "about 1.7")."""
     m = 17
     a = ch.nodes(m)
     num = Numerics(m=m, dt=0.02, save_dt=1.0)
@@ -169,7 +169,7 @@ def test_divergence_threshold_by_direct_steady_solve(T0, hump):
 
 
 def test_divergence_amplitude_large_R3():
-    """y_max ~ 1.26 sqrt((T0* - T0)/R3) for large R3 (DESIGN sec. 4)."""
+    """y_max ~ 1.26 sqrt((T0* - T0)/R3) for large R3 (weakly nonlinear theory near T0*)."""
     m = 33
     a = ch.nodes(m)
     R3, T0 = 1000.0, 1.6

@@ -1,4 +1,4 @@
-"""Flow solver against classical steady results (DESIGN sec. 4)."""
+"""Flow solver against classical steady results (thin-aerofoil and circular-arc theory)."""
 import numpy as np
 import pytest
 

@@ -1,4 +1,4 @@
-"""HDF5 result files (issue 7, point 2): atomic writes, provenance, checksums, and a clear
+"""HDF5 result files: atomic writes, provenance, checksums, and a clear
 one-line error -- never a traceback -- for missing, truncated or corrupt files."""
 import contextlib
 import io as textio

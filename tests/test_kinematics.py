@@ -1,4 +1,4 @@
-"""Kinematics (solver/kinematics.py): eq. (10) ramp, appendix A tack, sigma, slack chord."""
+"""Kinematics (solver/kinematics.py): eq. (13) ramp (eq:transientVartheta), appendix A tack, sigma, slack chord."""
 import math
 import time
 
@@ -114,7 +114,7 @@ def test_theta_is_C2_across_junctions(xi, sigma):
             assert abs(f(tj + eps) - f(tj)) < 1e-5 * sc
 
 
-def test_ramp_eq10():
+def test_ramp_eq13():
     A = 5.0
     ramp = Ramp(A)
     Ar = math.radians(A)

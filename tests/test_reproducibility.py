@@ -1,4 +1,4 @@
-"""Reproducibility and parallel safety (issue 7, points 5 and 6).
+"""Reproducibility and parallel safety.
 
 * The same command twice gives identical HDF5 data: every dataset bitwise equal except
   `wall_time`, every attribute equal; each file records parameters, versions and commit.

@@ -1,4 +1,4 @@
-"""solver.tables: runs.csv / steady.csv rows from result files (issue 4)."""
+"""solver.tables: runs.csv / steady.csv rows from result files."""
 import math
 import os
 

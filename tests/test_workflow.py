@@ -1,4 +1,4 @@
-"""Workflow checks (issue 4): DAG shape of the presets, figure inputs, config schema, lint.
+"""Workflow checks: DAG shape of the presets, figure inputs, config schema, lint.
 
 Dry-runs only (no solver needed): every call uses a temporary results_dir, so results on
 disk never change the job counts. The end-to-end run is in test_workflow_e2e.py.

@@ -1,5 +1,5 @@
 """End-to-end run of the tiny preset (tests/data/tiny.yaml): solver runs -> tables (-> table 1,
-a figure and a movie where those modules exist) -> report. Needs the solver CLI (issue 2)."""
+a figure and a movie where those modules exist) -> report. Needs the solver CLI."""
 import importlib
 import subprocess
 import sys
@@ -34,7 +34,7 @@ def snakemake(*args, results):
 
 
 @pytest.mark.skipif(not _solver_cli_works(),
-                    reason="`python3 -m solver --help` fails: the solver CLI (issue 2) is missing")
+                    reason="`python3 -m solver --help` fails: the solver CLI is missing")
 def test_tiny_preset_end_to_end(tmp_path):
     res = tmp_path / "results"
     targets = [f"{res}/tables/runs.csv", f"{res}/tables/steady.csv"]

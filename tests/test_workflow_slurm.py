@@ -1,4 +1,4 @@
-"""The SLURM profile's job-submission path without a cluster (issue 4).
+"""The SLURM profile's job-submission path without a cluster.
 
 Fake `sbatch`, `sacct`, `squeue`, `scontrol`, `sinfo` and `srun` on PATH stand in for
 SLURM: `sbatch` runs the wrapped job at once and records its state, which the status
@@ -56,7 +56,7 @@ def _solver_cli_works():
 
 
 @pytest.mark.skipif(not _solver_cli_works(),
-                    reason="`python3 -m solver --help` fails: the solver CLI (issue 2) is missing")
+                    reason="`python3 -m solver --help` fails: the solver CLI is missing")
 def test_slurm_profile_submits_one_job_per_run(tmp_path):
     bin_dir, state, res = tmp_path / "bin", tmp_path / "state", tmp_path / "results"
     bin_dir.mkdir()

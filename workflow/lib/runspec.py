@@ -1,4 +1,4 @@
-"""Run specifications -> result paths, for the Snakemake workflow (issue 4).
+"""Run specifications -> result paths, for the Snakemake workflow.
 
 A run is named by its parameters only: the path of a result file is a pure function
 of the run's physical parameters and of the preset's numerics (resolution and times),

@@ -1,4 +1,4 @@
-# Configuration checks, run lists and input functions (issue 4). Run naming: workflow/lib/runspec.py.
+# Configuration checks, run lists and input functions. Run naming: workflow/lib/runspec.py.
 import sys
 from pathlib import Path
 
@@ -111,7 +111,7 @@ def set_memberships(paths):
     return {p: ";".join(out[p]) for p in paths if p in out}
 
 
-# ---- figure spec (config/figures.yaml, written by the figures engineer; docs/interfaces.md)
+# ---- figure spec (config/figures.yaml; contract in docs/interfaces.md)
 
 def _load_figure_spec():
     path = Path(config["figures"]["spec"])

@@ -1,6 +1,6 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
-  Configuration of the sail-tacking workflow (issue 4). Presets: config/config.yaml (paper),
+  Configuration of the sail-tacking workflow. Presets: config/config.yaml (paper),
   config/quick.yaml (small, same DAG shape). Lists of runs are Cartesian grids; a preset
   file given with --configfile replaces every list it names (Snakemake merges dicts key by
   key and replaces lists), so presets keep their run sets in lists.
@@ -63,7 +63,7 @@ $defs:
         items: {type: number, minimum: 0, maximum: 2}
         default: [0]
       chord:
-        description: final chord C of the slack sail (eqs. 15-17); 2 = no slack
+        description: final chord C of the slack sail (eqs. (17)-(20), eq:slackBC-eq:bc_TE_endshort); 2 = no slack
         type: array
         minItems: 1
         uniqueItems: true
