@@ -173,7 +173,7 @@ def build_parser():
     t.add_argument("--sigma", type=_finite("--sigma", 0), default=0.0,
                    help="overshoot sigma >= 0 (appendix A; default 0)")
     t.add_argument("--chord", type=_finite("--chord", 0, 2, lo_open=True), default=2.0,
-                   help="final chord C in (0, 2]; C < 2 is the slack sail of sec. VII (default 2)")
+                   help="final chord C in (0, 2]; C < 2 is the slack sail of sec. 7 (default 2)")
     t.add_argument("--ti", type=_finite("--ti", 0), default=5.0,
                    help="start t_i of the tack (or of the chord shortening when --chord < 2; default 5)")
     t.add_argument("--tf", type=_finite("--tf", 0, None, lo_open=True), default=500.0,

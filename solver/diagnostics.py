@@ -147,7 +147,7 @@ def y_at(y, a):
 
 
 def y_quarter(y):
-    """y_1/4(t) = y(-1/2, t) (paper sec. VI A, fig. 11)."""
+    """y_1/4(t) = y(-1/2, t) (paper sec. 6.1, fig. 11)."""
     return y_at(y, -0.5)
 
 

@@ -8,7 +8,7 @@ slack sail, eqs. (17)-(20), eq:slackBC-eq:bc_TE_endshort).
 * `Tack`: Theta = -A before the tack, +A after it, and during it the smoothed MATLAB
   `spaps` profile of appendix A (eqs. (A1)-(A5): eq:xLCR, eq:yXi, the delta_B blend (A4)
   and eq:shiftyhatB), optionally with the overshoot sigma (A6) and a slack chord C < 2
-  (section VII, eq. (18), eq:slackChord).
+  (section 7, eq. (18), eq:slackChord).
 
 A is given in DEGREES at the API (as in the HDF5 attribute and the CLI); every angle
 returned (Theta, Theta', Theta'') is in RADIANS. All evaluation methods are vectorised
@@ -283,7 +283,7 @@ class Tack(_Kinematics):
     Theta = 2 A Theta_hat(t_hat) - A (eq. (A5), eq:shiftyhatB), t = tack_start + t_hat tack_time.
     Without slack tack_start = t_i. With chord < 2 the chord goes 2 -> C linearly over
     t_s = 10 from t_I = t_i, rests 1 time unit, and the tack starts at t_i + t_s + 1
-    (section VII, eqs. (18)-(20), eq:slackChord-eq:bc_TE_endshort).
+    (section 7, eqs. (18)-(20), eq:slackChord-eq:bc_TE_endshort).
     """
 
     def __init__(self, A, tack_time, xi=0.0, sigma=0.0, t_i=5.0, chord=2.0):
