@@ -20,7 +20,7 @@ default-resources:
 
 # Per-rule resources. A paper-resolution tack run is single-threaded and needs about
 # 220 MB (measured max_rss, results/benchmarks); runtime is its wall-time limit in minutes,
-# generous against the measured 10 s - 2 min per run (README "Timing").
+# generous against the measured 10 s - 2 min per run (docs/performance.md).
 set-threads:
   steady_run: 1
   tack_run: 1
