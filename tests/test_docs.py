@@ -1,0 +1,125 @@
+"""The README and docs say true things: commands, equation numbers, generated tables."""
+import importlib.util
+import re
+import shlex
+from pathlib import Path
+
+import pytest
+
+from solver.cli import build_parser
+
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text()
+TEXT_DIRS = ("solver", "figures", "workflow", "config", "tests", "benchmarks", "docs")
+
+
+def _machine_module():
+    spec = importlib.util.spec_from_file_location("_machine", ROOT / "benchmarks" / "_machine.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _project_text():
+    for d in TEXT_DIRS:
+        for p in sorted((ROOT / d).rglob("*")):
+            if p.is_file() and p.suffix in {".py", ".md", ".yaml", ".smk", ".rst", ".txt"}:
+                yield p, p.read_text()
+    yield ROOT / "README.md", README
+    yield ROOT / "Snakefile", (ROOT / "Snakefile").read_text()
+
+
+def _commands(prefix):
+    """Argument lists of the README lines that run `python3 -m <prefix>`."""
+    for line in README.splitlines():
+        for cmd in re.findall(r"python3 -m " + prefix + r" [^`#\n]*", line):
+            yield shlex.split(cmd)[3:]
+
+
+def test_readme_is_short_and_its_test_command_is_what_ci_runs():
+    assert len(README.splitlines()) <= 170
+    ci = (ROOT / ".ci" / "run").read_text().strip().splitlines()[-1]
+    assert ci == "python3 -m pytest -q"
+    assert "```bash\npython3 -m pytest -q\n```" in README
+    assert (ROOT / "LICENSE").is_file() and "(LICENSE)" in README
+
+
+def test_readme_solver_commands_parse():
+    cmds = [c for c in _commands("solver") if c and c[-1] != "--help"]
+    assert {c[0] for c in cmds} >= {"steady", "tack", "summary"}
+    parser = build_parser()
+    for argv in cmds:
+        parser.parse_args(argv)  # an unknown flag exits with status 2
+
+
+def test_readme_snakemake_targets_exist():
+    rules = set()
+    for f in [ROOT / "Snakefile", *(ROOT / "workflow" / "rules").glob("*.smk")]:
+        rules |= set(re.findall(r"^rule (\w+):", f.read_text(), re.M))
+    rules |= {f"fig{i:02d}" for i in range(1, 19)}  # one rule per figure, made in a loop
+    targets = set()
+    for argv in _commands("snakemake"):
+        value = False
+        for w in argv:
+            if not value and re.fullmatch(r"\w+", w):
+                targets.add(w)
+            value = w in ("--configfile", "--profile", "--report", "--set-resources")
+    for rules_named in re.findall(r"--forcerun ([\w ]+)`", README):
+        targets |= set(rules_named.split())
+    targets |= set(re.findall(r"\| `(\w+)`", README.split("## Targets and outputs")[1].split("##")[0]))
+    assert {"all", "sweep", "tack_run", "steady_run"} <= targets
+    assert targets - rules == set()
+    for argv in _commands("snakemake"):
+        for flag in ("--configfile", "--profile"):
+            if flag in argv:
+                path = argv[argv.index(flag) + 1]
+                assert path == "my.yaml" or (ROOT / path).exists(), path
+
+
+def test_equation_citations_agree_with_the_mapping_table():
+    """Every "eq. (N), eq:label" in the project names the label that method.md maps N to."""
+    table = (ROOT / "docs" / "method.md").read_text().split("## Equation numbers")[1]
+    table = table.split("\n## ")[0]
+    number_of = {}
+    for row in re.findall(r"^\| (\([^|]*) \| ([^|]*) \|", table, re.M):
+        numbers = re.findall(r"\(([A-C]?)(\d+)\)", row[0])
+        labels = [s.strip() for s in row[1].split(",")]
+        if "-" in row[0] and len(numbers) == 2:  # a range (a)-(b)
+            (p, a), (_, b) = numbers
+            numbers = [(p, str(k)) for k in range(int(a), int(b) + 1)]
+        assert len(numbers) == len(labels), row
+        for (p, n), lab in zip(numbers, labels):
+            if lab.startswith("eq:"):
+                number_of[lab] = f"{p}{n}"
+    assert number_of["eq:ydist"] == "15" and number_of["eq:FLES"] == "C4"
+    cited = 0
+    for path, text in _project_text():
+        for n, lab in re.findall(r"eqs?\. \(([A-C]?\d+)\),? (eq:\w+)", text):
+            cited += 1
+            assert number_of.get(lab) == n, f"{path.relative_to(ROOT)}: eq. ({n}) cited as {lab}"
+    assert cited > 10
+
+
+def test_generated_doc_blocks_have_a_writer():
+    """Each <!-- BEGIN name --> block in docs/ is written by a benchmark script."""
+    for doc in (ROOT / "docs").glob("*.md"):
+        text = doc.read_text()
+        names = re.findall(r"^<!-- BEGIN (\w+) -->$", text, re.M)
+        assert names == re.findall(r"^<!-- END (\w+) -->$", text, re.M), doc.name
+        for name in names:  # block bench_step: bench_step.py; pipeline_quick: pipeline.py
+            script = ROOT / "benchmarks" / f"{name}.py"
+            if not script.exists():
+                script = ROOT / "benchmarks" / f"{name.rsplit('_', 1)[0]}.py"
+            assert "write_block(" in script.read_text(), name
+
+
+def test_write_block_replaces_only_its_block(tmp_path):
+    m = _machine_module()
+    doc = tmp_path / "d.md"
+    doc.write_text("a\n<!-- BEGIN x -->\nold\n<!-- END x -->\n<!-- BEGIN y -->\nkeep\n<!-- END y -->\n")
+    m.write_block(doc, "x", "new 1\nnew 2\n")
+    assert doc.read_text() == ("a\n<!-- BEGIN x -->\nnew 1\nnew 2\n<!-- END x -->\n"
+                               "<!-- BEGIN y -->\nkeep\n<!-- END y -->\n")
+    with pytest.raises(SystemExit, match="no block"):
+        m.write_block(doc, "z", "text")
+    assert "cores" in m.machine() and "numba" in m.machine()
