@@ -15,7 +15,8 @@ numerics:
   save_dt: 0.1   # saving interval (a multiple of dt)
   shedding: point  # newest shed vorticity: point (blob at the TE) or segment (docs/convergence.md)
 
-# Steady runs (ramp of eq. (13), eq:transientVartheta, eta = 5): figs. 2, 4, 5, 6, 18 and the initial shapes of every tack.
+# Steady runs (ramp of eq. (13), eq:transientVartheta, eta = 5): figs. 2, 4, 5, 6, 18 and the
+# initial shapes of every tack.
 steady:
   R1: 0.1        # "R1 is fixed at 10^-1 but does not affect the steady shapes"
   tf: null       # final time of the ramp run; null = solver default

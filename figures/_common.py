@@ -306,7 +306,7 @@ def arc_lift(kappa, A_deg):
 
 
 def arc_lift_linear(kappa, A_deg):
-    """Linearised arc lift L = pi (kappa + 2A), eq. (14), eq:linearLiftBatchelor; A in radians inside."""
+    """Linearised arc lift pi (kappa + 2A), eq. (14), eq:linearLiftBatchelor (A in radians inside)."""
     diag = _diagnostics()
     if diag is not None and hasattr(diag, "linear_arc_lift"):
         return diag.linear_arc_lift(kappa, A_deg)

@@ -6,8 +6,9 @@ squares: yellow, orange, red); superposed in grayscale, the final lifts of the t
 that did not flip (DNF, runs.csv: flip == 'not_flipped', usable runs only), circles with
 suction and squares without, gray for A = 5 deg, black for 10 deg, dark gray for 20 deg.
 (c) R3 = 10, (d) R3 = 100: lift (with suction) versus the curvature kappa_bar of the
-closest circular arc (dots), the exact arc lift of eq. (B2), eq:liftBatchelor (dashed, up to kappa_bar = 1) and its
-linearisation pi (kappa_bar + 2A) of eq. (14), eq:linearLiftBatchelor (solid), per A.
+closest circular arc (dots), the exact arc lift of eq. (B2), eq:liftBatchelor (dashed, up to
+kappa_bar = 1) and its linearisation pi (kappa_bar + 2A) of eq. (14), eq:linearLiftBatchelor
+(solid), per A.
 """
 import matplotlib.pyplot as plt
 import numpy as np

@@ -1,8 +1,8 @@
 """Fig. 18 (appendix B): steady lift compared with the lift of the closest circular arc.
 
 (a) R3 = 10, (b) R3 = 100: computed total lift versus T0 (green, light blue, dark blue
-lines with dots for A = 5, 10, 20 deg) and the arc lift of eq. (B2), eq:liftBatchelor, at each membrane's
-kappa_bar (yellow, orange, red lines with triangles). Below each: membranes (dark blue)
+lines with dots for A = 5, 10, 20 deg) and the arc lift of eq. (B2), eq:liftBatchelor, at each
+membrane's kappa_bar (yellow, orange, red lines with triangles). Below each: membranes (dark blue)
 versus their closest arcs (red) at T0 = 10^-2, 10^-1, 10^0 (A = 10 deg), whose points are
 circled above. In (a) the minor and major arcs of the same curvature at T0 = 1 are
 sketched (the minor one is used).

@@ -1,4 +1,4 @@
-"""Bound vortex sheet on the membrane: kinematic condition (eq. (6), eq:kinematic), Kutta and Kelvin.
+"""Bound vortex sheet on the membrane: no penetration (eq. (6), eq:kinematic), Kutta, Kelvin.
 
 The circulation density per unit alpha is g = gamma ds/dalpha = q(alpha)/sqrt(1-alpha^2),
 q a polynomial of degree m-2 given by its nodal values q_j (the inverse-square-root
@@ -41,7 +41,7 @@ def remainder_matrix(Z, Za, Zaa, inv_da, R):
 def assemble(sa, nhat, R, P, wcheb, top, Zt, W, Kn, kelvin_rhs, unsteady, A, b):
     """Linear system A x = b for x = (q_0..q_{m-1}[, Gamma_new]).
 
-    Rows 0..m-3: no penetration (eq. (6), eq:kinematic) at the interior nodes; row m-2: Kutta (q(1) = 0,
+    Rows 0..m-3: no penetration (eq. (6)) at the interior nodes; row m-2: Kutta (q(1) = 0,
     bounded gamma at the trailing edge); row m-1: the T_{m-1} coefficient of q vanishes
     (it is invisible at the collocation nodes); row m: Kelvin, sum_j w_j q_j + Gamma_new
     = -(free-sheet circulation). Kn[i] is the conjugate velocity of a unit element at

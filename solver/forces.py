@@ -33,9 +33,8 @@ def forces(ps, nhat, shat, sa, wcheb, q):
 
     Pressure part: int -[p] nhat ds/dalpha dalpha = sum_j w_j (-ps_j nhat_j sa_j) with the
     Gauss-Chebyshev-Lobatto weights (alpha = -cos phi, as in eq. (C5)). Leading-edge suction
-    (eq. (C4), eq:FLES, in arc-length
-    form): gamma ~ c/sqrt(s) near the LE with c^2 = q_0^2/(2 sa_0), F_LES = -(pi/4) c^2 shat_0
-    = -(pi/8) q_0^2/sa_0 shat_0, which is the paper's -(pi/8) v_{-1}^2 shat_{-1} at sa = 1.
+    (eq. (C4), eq:FLES, in arc-length form): gamma ~ c/sqrt(s) near the LE with
+    c^2 = q_0^2/(2 sa_0), F_LES = -(pi/4) c^2 shat_0 = -(pi/8) q_0^2/sa_0 shat_0, which is the paper's -(pi/8) v_{-1}^2 shat_{-1} at sa = 1.
     """
     F = 0j
     for j in range(ps.size):

@@ -241,9 +241,9 @@ class _Kinematics:
 
 
 class Ramp(_Kinematics):
-    """Steady-state ramp, eq. (13), eq:transientVartheta: Theta(t) = -(1 - exp(-(t/eta)^3)) A, chord 2.
+    """Steady-state ramp, eq. (13), eq:transientVartheta: Theta(t) = -(1 - exp(-(t/eta)^3)) A.
 
-    A in degrees; Theta = 0 for t <= 0.
+    Chord 2, A in degrees; Theta = 0 for t <= 0.
     """
 
     def __init__(self, A, eta=5.0):

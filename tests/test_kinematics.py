@@ -1,4 +1,5 @@
-"""Kinematics (solver/kinematics.py): eq. (13) ramp (eq:transientVartheta), appendix A tack, sigma, slack chord."""
+"""Kinematics (solver/kinematics.py): ramp (eq. (13), eq:transientVartheta), appendix A tack,
+sigma, slack chord."""
 import math
 import time
 

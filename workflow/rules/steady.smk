@@ -1,4 +1,5 @@
-# Steady shapes (ramp of eq. (13), eq:transientVartheta, + steady polish): figs. 2, 4, 5, 6, 18 and the initial shape of every tack.
+# Steady shapes (ramp of eq. (13), eq:transientVartheta, then a steady polish): figs. 2, 4, 5,
+# 6, 18 and the initial shape of every tack.
 
 
 rule steady_run:

@@ -10,7 +10,8 @@ def logged(path):
     """Redirect stdout/stderr to `path`; a failure's traceback goes there too, then re-raises.
 
     Also selects matplotlib's Agg backend and fixes SOURCE_DATE_EPOCH, so that figures
-    made by the scripts are byte-stable where matplotlib allows: a rerun of a figure rule does not change its output.
+    made by the scripts are byte-stable where matplotlib allows: rerunning a figure rule does
+    not change its output.
     """
     os.environ.setdefault("MPLBACKEND", "Agg")
     os.environ.setdefault("SOURCE_DATE_EPOCH", "0")     # byte-stable PDF/PNG metadata
