@@ -146,12 +146,12 @@ def build_parser():
     p.add_argument("--version", action=_Version)
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    s = sub.add_parser("steady", help="steady shape: ramp of eq. (10) from the flat state, then a direct steady solve",
+    s = sub.add_parser("steady", help="steady shape: ramp of eq. (13), eq:transientVartheta, from the flat state, then a direct steady solve",
                        description="Ramp Theta(t) = -(1-exp(-(t/5)^3)) A from the flat membrane "
                                    "to --tf, then polish with a direct Newton solve of the steady "
                                    "wake-free equations (converged to 1e-11, docs/method.md).")
-    s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help="stretching rigidity R3 >= 0 (eq. 4)")
-    s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help="pretension T0 >= 0 (eq. 4)")
+    s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help="stretching rigidity R3 >= 0 (eq. (4), eq:membrane)")
+    s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help="pretension T0 >= 0 (eq. (4), eq:membrane)")
     s.add_argument("--A", type=_ranged("--A", "A"), required=True,
                    help="angle of attack A in degrees, |A| < 90 (Theta -> -A)")
     s.add_argument("--R1", type=_ranged("--R1", "R1"), default=0.1,
@@ -168,7 +168,7 @@ def build_parser():
                                    "Theta goes from -A to A over --tack-time starting at --ti "
                                    "(appendix A), optionally with overshoot --sigma and slack chord --chord.")
     t.add_argument("--initial", required=True, help="steady result file (python -m solver steady)")
-    t.add_argument("--R1", type=_ranged("--R1", "R1"), required=True, help="membrane mass R1 > 0 (eq. 4)")
+    t.add_argument("--R1", type=_ranged("--R1", "R1"), required=True, help="membrane mass R1 > 0 (eq. (4), eq:membrane)")
     t.add_argument("--tack-time", type=_ranged("--tack-time", "tack_time"), required=True,
                    help="duration Delta t > 0 of the tack")
     t.add_argument("--xi", type=_ranged("--xi", "xi"), default=0.0,

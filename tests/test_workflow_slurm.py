@@ -1,4 +1,4 @@
-"""The SLURM profile's job-submission path without a cluster (issue 4).
+"""The SLURM profile's job-submission path without a cluster.
 
 Fake `sbatch`, `sacct`, `squeue`, `scontrol`, `sinfo` and `srun` on PATH stand in for
 SLURM: `sbatch` runs the wrapped job at once and records its state, which the status
