@@ -1,7 +1,8 @@
 """Work-precision study of the time integration: error against wall time on one core.
 
-Methods: fixed-step point shedding, fixed-step segment shedding (dt = 0.02 ... 0.0025) and
-adaptive steps (segment shedding) at several tolerances rtol (atol = rtol / 10). Cases:
+Methods: fixed-step point shedding, fixed-step segment shedding (dt = 0.02, 0.01, 0.005) and
+adaptive steps (segment shedding) at several tolerances rtol (atol = rtol / 10), the default
+among them. Cases:
 
   (a) Wagner: impulsive start of a flat plate at A = 2 deg; error = max over t = 2, 5, 10, 20
       of |L / (2 pi sin A) / Phi(t) - 1| (exact Phi(t) from Theodorsen's function);
@@ -60,7 +61,7 @@ def fixed(dt, shedding, **kw):
 
 def methods(quick):
     dts = (0.02, 0.01) if quick else (0.02, 0.01, 0.005)
-    rtols = (1e-3, 1e-4) if quick else (1e-2, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5)
+    rtols = (1e-3, 1e-4) if quick else (1e-3, 1e-4, 1e-5, 3e-6, Numerics().rtol, 1e-6)
     out = [("fixed point", f"dt={dt:g}", fixed(dt, "point")) for dt in dts]
     out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment")) for dt in dts]
     out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r)) for r in rtols]

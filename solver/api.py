@@ -5,6 +5,8 @@
 
 A is in degrees. Both return a `solver.io.Result`; `solver.io.write_result` stores it.
 """
+from dataclasses import replace
+
 import numpy as np
 
 from . import chebyshev as ch
@@ -18,6 +20,10 @@ from .simulation import STARTING_VORTEX_DISTANCE, Simulation
 from .steady import steady_solve
 
 T_RAMP_DEFAULT = 40.0
+
+#: Adaptive ramps of steady runs use at least this tolerance: the ramp only seeds the direct
+#: steady solve, which converges the shape whatever the ramp's time accuracy.
+RAMP_RTOL = 1e-4
 
 
 def _series(frames):
@@ -56,10 +62,12 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
     """
     num = (numerics or Numerics()).validate()
     kin = Ramp(A, eta=5.0)
+    ramp_num = num if num.fixed_step else replace(num, rtol=max(num.rtol, RAMP_RTOL),
+                                                   atol=max(num.atol, 0.1 * RAMP_RTOL))
     m = num.m
     a = ch.nodes(m)
     Z0 = a.astype(np.complex128) + 1j * bump * (1.0 - a * a)
-    sim = Simulation(R1, R3, T0, kin, num, Z0)
+    sim = Simulation(R1, R3, T0, kin, ramp_num, Z0)
     meta = dict(kind="steady", R1=R1, R3=R3, T0=T0, A=A, bump=bump, **numerics_attrs(num))
     frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="steady",
                                  checkpoint=checkpoint, checkpoint_every=checkpoint_every,
@@ -104,6 +112,7 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=float(R3), T0=float(T0),
                  A=float(A), eta=5.0, t_f=float(tf), bump=float(bump),
                  steady_converged=int(converged), ramp_lift_end=float(lift_ramp),
+                 ramp_rtol=float(ramp_num.rtol),
                  polish_shift=shift, wake_dipole_lost=sim.dipole_lost,
                  n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames),
                  n_newton=sim.n_iter)

@@ -66,6 +66,12 @@ def to_coeffs(m):
     return _operators(m)[2].copy()
 
 
+def lowpass_matrix(m, keep):
+    """Projection of nodal values onto their Chebyshev modes k < keep (the rest set to 0)."""
+    _, V, Vinv, _, _, _ = _operators(m)
+    return V[:, :keep] @ Vinv[:keep, :]
+
+
 def weights_cheb(m):
     """Weights w_j with sum_j w_j f(alpha_j) = int_{-1}^{1} f/sqrt(1-a^2) da (Lobatto)."""
     return _operators(m)[4].copy()

@@ -11,6 +11,7 @@ A step that fails (after a fresh Jacobian) is retried as two half steps, down to
 """
 import numpy as np
 
+from . import chebyshev as ch
 from .bound_sheet import sheet_velocity_at
 from .forces import forces
 from .membrane import FreeSheet, History, Phys, evaluate, make_work, newton, operators, rest_history
@@ -64,7 +65,8 @@ class Simulation:
                     "d2w", "r0w", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
     STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps", "n_rejected",
                      "dipole_lost")
-    REBUILT = ("R1", "R3", "T0", "shape", "kin", "num", "m", "ops", "alpha", "work", "_grid")
+    REBUILT = ("R1", "R3", "T0", "shape", "kin", "num", "m", "ops", "alpha", "work", "_grid",
+               "_lowpass")
 
     def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None, shape=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
@@ -76,6 +78,7 @@ class Simulation:
         self.ops = operators(m)
         self.alpha = self.ops.alpha
         self.work = make_work(m)
+        self._lowpass = ch.lowpass_matrix(m, (m + 1) // 2)
         self._grid = None
         self.t = float(t0)
         self.h_prev = None
@@ -231,6 +234,10 @@ class Simulation:
         error; ERROR_CONSTANT is its constant-step ratio to BDF2's own. Max norm over nodes
         of |difference| / (atol + rtol |zeta|). The bound circulation is left out: the
         discrete shedding gives it a step-to-step ripple that does not shrink with h.
+        The difference is first projected onto the lower half of its Chebyshev modes: the
+        grid-scale modes (a light membrane's stiff oscillation of the nodes next to the
+        leading edge) are below the spatial resolution, and BDF2 damps them; resolving
+        them in time would only drive the step towards dt_min.
         """
         w = self.work
         num = self.num
@@ -239,7 +246,8 @@ class Simulation:
         else:
             Vpred = self.V1 + (h / self.h_prev) * (self.V1 - self.V2)
         sz = num.atol + num.rtol * np.abs(w.Z)
-        e = max(np.max(np.abs(w.Z - Zpred) / sz), np.max(h * np.abs(w.Zt - Vpred) / sz))
+        P = self._lowpass
+        e = max(np.max(np.abs(P @ (w.Z - Zpred)) / sz), np.max(h * np.abs(P @ (w.Zt - Vpred)) / sz))
         return ERROR_CONSTANT * e
 
     # ---- stepping ----------------------------------------------------------------

@@ -147,7 +147,7 @@ def test_static_divergence_at_zero_angle(T0, grows):
     """Flat membrane at A = 0 is unstable below T0* = 1.7275 (linear theory; the paper: "about 1.7")."""
     m = 17
     a = ch.nodes(m)
-    num = Numerics(m=m, dt=0.02, save_dt=1.0)
+    num = Numerics(m=m, dt=0.02, save_dt=1.0, fixed_step=True)
     sim = Simulation(0.1, 10.0, T0, Ramp(0.0), num, a + 1e-3j * (1 - a * a))
     frames, status, _ = run(sim, 100.0, 1.0, progress=False)
     ymax = np.abs(stack(frames)["y"]).max(axis=1)

@@ -25,7 +25,8 @@ CONFIG = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
 FLAGS = {"--m": "m", "--dt": "dt", "--delta": "delta", "--save-dt": "save_dt",
          "--checkpoint-every": "checkpoint_every", "--R1": "R1", "--R3": "R3", "--T0": "T0",
          "--A": "A", "--bump": "bump", "--tf": "t_f", "--tack-time": "tack_time",
-         "--xi": "xi", "--sigma": "sigma", "--chord": "chord", "--ti": "t_i"}
+         "--xi": "xi", "--sigma": "sigma", "--chord": "chord", "--ti": "t_i",
+         "--rtol": "rtol", "--atol": "atol", "--dt-max": "dt_max", "--dt-min": "dt_min"}
 
 
 def _probes(rng, extra=()):
@@ -87,14 +88,15 @@ def test_the_paper_preset_validates():
 def test_schema_numerics_bounds_are_the_table():
     props = SCHEMA["properties"]["numerics"]["properties"]
     assert props.pop("shedding")["enum"] == list(SHEDDING)
+    assert props.pop("fixed_step")["type"] == "boolean"
     assert set(props) <= set(NUMERICS)
     for key, spec in props.items():
-        bounds = {k: v for k, v in spec.items() if k != "description"}
+        bounds = {k: v for k, v in spec.items() if k not in ("description", "default")}
         assert bounds == NUMERICS[key].schema(), key
 
 
 @pytest.mark.parametrize("key", sorted(SCHEMA["properties"]["numerics"]["properties"].keys()
-                                       - {"shedding"}))
+                                       - {"shedding", "fixed_step"}))
 def test_config_accepts_exactly_the_numerics_range(key):
     rng = NUMERICS[key]
     for v in _probes(rng):
