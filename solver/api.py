@@ -1,4 +1,4 @@
-"""Python API: steady runs (ramp of eq. 10 + direct steady solve) and tacking runs.
+"""Python API: steady runs (ramp of eq. (13), eq:transientVartheta, + direct steady solve) and tacking runs.
 
     res = simulate_steady(R3=10, T0=0.1, A=5)            # solver.io.Result
     res = simulate_tack(steady_result, R1=1, tack_time=10, xi=0)
@@ -50,7 +50,7 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
                     progress=True, checkpoint=None, checkpoint_every=120.0):
     """Steady shape at angle of attack -A (paper sec. 3).
 
-    1. Ramp Theta(t) = -(1 - exp(-(t/5)^3)) A from the flat membrane at rest (eq. 10),
+    1. Ramp Theta(t) = -(1 - exp(-(t/5)^3)) A from the flat membrane at rest (eq. (13)),
        optionally with a symmetric bump y = bump (1 - alpha^2), integrated to t = tf.
     2. Polish: direct Newton solve of the steady, wake-free equations (starting vortex at
        infinity) seeded by the ramp's last shape. Because the starting vortex's influence
@@ -136,7 +136,7 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, 
     Gamma_b; the steady run's wake is not carried over: Kelvin's theorem is kept by one
     starting vortex of circulation -Gamma_b placed 10^4 half-chords downstream, the
     far-field image of a steady state reached from rest (its induced velocity on the
-    membrane is ~2e-5). Theta(t) follows appendix A (and eqs. 15-17 when chord < 2).
+    membrane is ~2e-5). Theta(t) follows appendix A (and eqs. (17)-(20), eq:slackChord, when chord < 2).
     """
     num = (numerics or Numerics()).validate()
     A = float(steady.attrs["A"])
@@ -178,7 +178,7 @@ def flow_on_shape(Z, numerics=None):
     """Steady, wake-free flow past a prescribed shape at rest (nodes Z on the Lobatto grid).
 
     Returns a dict with lift, drag, lift_noLES, drag_noLES, gamma_bound, q and p.
-    Used for the flat-plate and circular-arc validations (DESIGN sec. 4).
+    Used for the flat-plate and circular-arc validations (docs/validation.md).
     """
     Z = np.asarray(Z, dtype=np.complex128)
     m = Z.size

@@ -1,4 +1,4 @@
-"""Membrane residual (eq. 4) coupled to the bound sheet, and its Newton solve.
+"""Membrane residual (eq. (4), eq:membrane) coupled to the bound sheet, and its Newton solve.
 
 Unknowns of one implicit step: the interior node positions u = (x_1..x_{m-2}, y_1..y_{m-2}).
 For a given u the flow is linear: `evaluate` solves the bound-sheet system for q and the
@@ -171,7 +171,7 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
         Gam[i] = acc
         Gt[i] = a0 * acc + a1 * Gam1[i] + a2 * Gam2[i] if unsteady else 0.0
     pressure_jump(Gt, mu, tau, q, sq, sa, p, ps)
-    # membrane equation (eq. 4) at interior nodes
+    # membrane equation (eq. (4)) at interior nodes
     for i in range(m):
         Ts[i] = (T0 + R3 * (sa[i] - 1.0)) * shat[i]
     matvec(D, Ts, dTs)

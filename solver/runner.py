@@ -98,11 +98,12 @@ class _Loop:
         self.frames.append(f) if self.frames is not None else setattr(self, "frames", [f])
         self._interval_reset()
 
-    def tick(self, position, done):
+    def tick(self, position, done, can_checkpoint=True):
         """Checkpoint and progress between steps; position is what `resume` gives back."""
         now = time.perf_counter()
         sim = self.sim
-        if self.checkpoint is not None and now - self.last_ckpt > self.checkpoint_every and not done:
+        if (self.checkpoint is not None and can_checkpoint and not done
+                and now - self.last_ckpt > self.checkpoint_every):
             ckpt.save(self.checkpoint, sim, self.frames, position, self.meta)
             self.last_ckpt = time.perf_counter()
         if self.progress and now - self.last_print > self.every:
@@ -164,6 +165,8 @@ def _adaptive(loop, resumed):
         n_left = max(1, math.ceil(r / h * (1.0 - 1e-9)))
         h = r / n_left           # even steps to the next stop: no slivers, few step changes
         land = n_left == 1
+        if not sim.on_grid(sim.t + h):
+            sim.set_grid(sim.t, h, n_left)   # trailing edge at these steps in one call
         try:
             err = sim.step(h, max_error=1.0)
         except PhysicsFailure as exc:
@@ -181,11 +184,15 @@ def _adaptive(loop, resumed):
             sim.t = target       # exactly on the save time or breakpoint
         loop.took(h)
         ctrl.accepted(h, err)
-        if land and target == T:
+        saved = land and target == T
+        if saved:
             loop.save_frame()
             k += 1
+        # checkpoints only at save times, where the trailing-edge grid starts afresh: a
+        # resumed run then repeats the same operations
         loop.tick(dict(k=k, ctrl=ctrl.get_state(),
-                       interval=[loop.n_interval, loop.h_lo, loop.h_hi]), k == len(saves))
+                       interval=[loop.n_interval, loop.h_lo, loop.h_hi]), k == len(saves),
+                  can_checkpoint=saved)
     return "completed", ""
 
 

@@ -2,7 +2,7 @@
 
 One step t -> t + h:
   1. advect the free sheet to t + h (Adams-Bashforth 2 on the Birkhoff-Rott velocities),
-  2. impose the trailing-edge position from the kinematics (eqs. (11)-(12), eq:ends),
+  2. impose the trailing-edge position from the kinematics (eq. (12), eq:bc_TE),
   3. solve the membrane + bound-sheet equations at t + h by chord-Newton (membrane.newton),
      implicit BDF2, shedding one new element whose circulation is fixed by Kelvin's theorem,
   4. append it, update velocities, coarsen the far wake (wake.coarsen).
@@ -162,15 +162,24 @@ class Simulation:
             tg = t0 + dt * np.arange(n + 1)
             self._grid = (t0, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
 
+    def _grid_index(self, t):
+        """Index of t in the precomputed trailing-edge grid, or None."""
+        g = self._grid
+        if g is None:
+            return None
+        k = (t - g[0]) / g[1]
+        kr = int(round(k))
+        return kr if abs(k - kr) < 1e-7 and 0 <= kr < g[2].size else None
+
+    def on_grid(self, t):
+        return self.shape is not None or self._grid_index(t) is not None
+
     def _te(self, t):
         if self.shape is not None:
             return complex(self.shape(t)[-1])
-        g = self._grid
-        if g is not None:
-            k = (t - g[0]) / g[1]
-            kr = int(round(k))
-            if abs(k - kr) < 1e-7 and 0 <= kr < g[2].size:
-                return complex(g[2][kr])
+        k = self._grid_index(t)
+        if k is not None:
+            return complex(self._grid[2][k])
         return complex(self.kin.te_position(t))
 
     def _radii(self, zte):

@@ -231,12 +231,14 @@ def max_steady_drag_ratio(tabs):
 
 
 def les_monotonicity_violations(tabs):
+    """Pairs A < B (same R3, T0) where the size |L - L_noLES| of the suction contribution
+    to the lift is smaller at the larger angle B."""
     df = _steady(tabs)
     if len(df) == 0:
         return None
     les = {}
     for r3, t0, a, L, L0 in zip(*(column(df, k) for k in ("R3", "T0", "A", "lift", "lift_noLES"))):
-        les[(r3, round(t0, 8), a)] = L - L0
+        les[(r3, round(t0, 8), a)] = abs(L - L0)
     n = 0
     for (R3, T0, A), v in les.items():
         for B in (10.0, 20.0):
@@ -244,6 +246,16 @@ def les_monotonicity_violations(tabs):
             if B > A > 0 and w is not None and np.isfinite(v) and np.isfinite(w) and w < v:
                 n += 1
     return n
+
+
+def n_les_raises_lift(tabs):
+    """Steady runs at A > 0 where the lift with suction exceeds the lift without it."""
+    df = _steady(tabs)
+    if len(df) == 0:
+        return None
+    A, L, L0 = (column(df, k) for k in ("A", "lift", "lift_noLES"))
+    ok = (A > 0) & np.isfinite(L) & np.isfinite(L0)
+    return int(np.sum(L[ok] > L0[ok]))
 
 
 def lift_R3_order(tabs, T0):
