@@ -26,7 +26,7 @@ def steady_shape(m):
 def per_step(m, t_run=30.0, dt=0.01):
     st = steady_shape(m)
     Z0 = st.series["x"][-1] + 1j * st.series["y"][-1]
-    num = Numerics(m=m, dt=dt)
+    num = Numerics(m=m, dt=dt, fixed_step=True)   # the cost of one step at a known step
     sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, t_i=5.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
     sim.advance(dt)  # compile / warm

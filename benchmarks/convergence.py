@@ -36,7 +36,7 @@ def main():
     p.add_argument("--tf", type=float, default=50.0, help="tack final time (default 50)")
     args = p.parse_args()
     print_machine()
-    base = Numerics()
+    base = Numerics(fixed_step=True, shedding="point")   # the dt study is of fixed steps
     print(f"Default resolution: m = {base.m}, dt = {base.dt}, delta = {base.delta}, "
           f"wake_eps = {base.wake_eps}, taper = {base.taper}, delta0 = {base.delta0_ratio} dt\n")
     print("## Steady states (direct solve after the ramp)\n")

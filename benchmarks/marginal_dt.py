@@ -45,11 +45,11 @@ def flip_time(t, ym, after=15.0):
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--tf", type=float, default=50.0, help="tack final time (default 50)")
-    p.add_argument("--shedding", choices=SHEDDING, default=Numerics.shedding,
+    p.add_argument("--shedding", choices=SHEDDING, default="point",
                    help="model of the newest shed vorticity (default %(default)s)")
     args = p.parse_args()
     print_machine()
-    base = Numerics(shedding=args.shedding)
+    base = Numerics(shedding=args.shedding, fixed_step=True)
     runs = {f"dt = {dt:g}": run(replace(base, dt=dt), args.tf) for dt in (0.02, 0.01, 0.005, 0.0025)}
     for m in (65, 97):
         runs[f"m = {m}"] = run(replace(base, m=m), args.tf)

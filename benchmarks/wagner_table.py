@@ -27,7 +27,7 @@ def phi(num, A_deg=2.0, t_end=20.0):
 
 def main():
     print_machine()
-    base = Numerics(save_dt=0.1)
+    base = Numerics(save_dt=0.1, fixed_step=True, shedding="point")
     cases = [
         ("default", base),
         ("no taper (uniform delta = 0.2)", replace(base, taper=0.0, delta0_ratio=0.0)),
