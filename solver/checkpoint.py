@@ -2,18 +2,18 @@
 
 A checkpoint holds the evolving state of a `simulation.Simulation`, as the class declares
 it (`STATE_ARRAYS`, `STATE_SCALARS`: membrane history for BDF2, free sheet with its AB2
-velocities, quasi-Newton inverse Jacobian, counters), the frames
-saved so far and the step counter, in one .npz file written atomically (temporary name,
-then rename). Resuming from it continues the same sequence of floating-point operations,
-so a run killed at any moment and restarted ends bitwise identical to an uninterrupted one.
+velocities, quasi-Newton inverse Jacobian, counters), the frames saved so far and the
+loop's position (step counter, or save index and step-size controller), in one .npz file
+written by `solver.files.atomic_path`. Resuming from it continues the same sequence of
+floating-point operations, so a run killed and restarted ends bitwise identical to an
+uninterrupted one.
 """
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from .files import atomic_path
 from .simulation import Simulation
 
 STATE_ARRAYS = Simulation.STATE_ARRAYS
@@ -31,16 +31,8 @@ def save(path, sim, frames, n, meta):
     for k in keys:
         arrays[f"f_{k}"] = np.array([f[k] for f in frames])
     header = json.dumps(dict(meta=meta, n=n, scalars=scalars, frame_keys=keys))
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
-    os.close(fd)
-    try:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, header=np.array(header), **arrays)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with atomic_path(path) as tmp, open(tmp, "wb") as fh:
+        np.savez(fh, header=np.array(header), **arrays)
 
 
 def load(path):
