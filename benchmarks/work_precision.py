@@ -162,7 +162,9 @@ def plot(results, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    cases = [c for c in results if c != "e"]
+    from matplotlib.ticker import NullFormatter
+
+    cases = sorted(c for c in results if c != "e")
     fig, axes = plt.subplots(1, len(cases), figsize=(3.6 * len(cases), 3.4), squeeze=False)
     style = {"fixed point": "o-", "fixed segment": "s-", "adaptive": "^-"}
     for ax, case in zip(axes[0], cases):
@@ -172,6 +174,7 @@ def plot(results, path):
                 w, e = zip(*pts)
                 ax.loglog(w, e, mk, label=kind, ms=4)
         ax.set_title(TITLES[case], fontsize=9)
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("wall time (s, one core)")
         ax.grid(True, which="both", lw=0.3)
     axes[0][0].set_ylabel("relative error")
