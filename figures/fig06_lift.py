@@ -13,7 +13,7 @@ kappa_bar = 1) and its linearisation pi (kappa_bar + 2A) of eq. (14), eq:linearL
 import matplotlib.pyplot as plt
 import numpy as np
 
-from solver.diagnostics import arc_lift, linear_arc_lift
+from solver.diagnostics import T_MIN_USABLE, arc_lift, linear_arc_lift
 
 from . import _common, style
 
@@ -33,7 +33,7 @@ def _dnf(df, R3):
         return df.iloc[0:0]
     sel = (df["flip"] == "not_flipped") & np.isclose(_common.column(df, "R3"), R3)
     if "t_reached" in df.columns:
-        sel &= _common.column(df, "t_reached") >= 150.0
+        sel &= _common.column(df, "t_reached") >= T_MIN_USABLE
     if "sweep" in df.columns:
         sel &= df["sweep"].astype(str).str.lower().isin(["true", "1"])
     return df[sel]
