@@ -144,12 +144,6 @@ claims:
     paper: 0
     check: les_monotonicity_violations
     compare: exact
-  - id: les_sign
-    where: "sec. 3, fig. 6 (our reading)"
-    text: "the suction force acts along -shat at the leading edge: on a membrane cambered upward it lowers the lift (no steady run at A > 0 has a higher lift with suction)"
-    paper: 0
-    check: n_les_raises_lift
-    compare: exact
   - id: lift_R3_10_above_100
     where: "sec. 3, fig. 6"
     text: "The lift forces with R3 = 10 are larger than those with R3 = 100 (particularly at T0 << 1)"

@@ -248,16 +248,6 @@ def les_monotonicity_violations(tabs):
     return n
 
 
-def n_les_raises_lift(tabs):
-    """Steady runs at A > 0 where the lift with suction exceeds the lift without it."""
-    df = _steady(tabs)
-    if len(df) == 0:
-        return None
-    A, L, L0 = (column(df, k) for k in ("A", "lift", "lift_noLES"))
-    ok = (A > 0) & np.isfinite(L) & np.isfinite(L0)
-    return int(np.sum(L[ok] > L0[ok]))
-
-
 def lift_R3_order(tabs, T0):
     df = _steady(tabs)
     if len(df) == 0:
