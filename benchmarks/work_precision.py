@@ -35,6 +35,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import print_machine  # noqa: E402
+from marginal_dt import flip_time  # noqa: E402
 
 from solver import chebyshev as ch  # noqa: E402
 from solver import diagnostics as dg  # noqa: E402
@@ -83,14 +84,6 @@ def wagner(num, A_deg=2.0, t_end=20.0):
     phi = S["lift"] / (2 * np.pi * np.sin(A))
     err = max(abs(np.interp(t, S["t"], phi) / WAGNER[t] - 1) for t in WAGNER)
     return dict(wall=wall, err=err, steps=sim.n_steps, status=status)
-
-
-def flip_time(t, ym, after=15.0):
-    i = np.nonzero((ym[:-1] > 0) & (ym[1:] <= 0) & (t[:-1] > after))[0]
-    if i.size == 0:
-        return np.nan
-    k = i[0]
-    return t[k] + (t[k + 1] - t[k]) * ym[k] / (ym[k] - ym[k + 1])
 
 
 def tack(case, num, steady):

@@ -48,7 +48,7 @@ class _Loop:
         self.progress, self.label, self.every = progress, label, every
         self.checkpoint, self.checkpoint_every, self.meta = checkpoint, checkpoint_every, meta
         self.t_start = sim.t
-        self.frames = None
+        self.frames = []
         self.wall_offset = 0.0
         self.steps_done = 0
         self._interval_reset()
@@ -85,7 +85,7 @@ class _Loop:
                 pos = None
         self.wall0 = time.perf_counter() - self.wall_offset
         self.last_print = self.last_ckpt = time.perf_counter()
-        if self.frames is None:
+        if not self.frames:
             self.save_frame(first=True)
         return pos
 
@@ -95,7 +95,7 @@ class _Loop:
         f["steps_per_save"] = self.n_interval
         f["h_min"] = self.h_lo if self.n_interval else np.nan
         f["h_max"] = self.h_hi if self.n_interval else np.nan
-        self.frames.append(f) if self.frames is not None else setattr(self, "frames", [f])
+        self.frames.append(f)
         self._interval_reset()
 
     def tick(self, position, done, can_checkpoint=True):
