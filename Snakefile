@@ -17,6 +17,7 @@ include: "workflow/rules/steady.smk"
 include: "workflow/rules/tack.smk"
 include: "workflow/rules/tables.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/flipmap.smk"
 
 
 rule all:

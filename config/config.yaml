@@ -81,6 +81,25 @@ slack:
     xi: [0]
     chord: [2, 1.9, 1.5]
 
+# Flip-boundary maps (docs/diagnostics.md): not part of `all`; snakemake -j2 flipmap.
+# Each map varies one parameter over `range` and searches where the flip class changes
+# (coarse scan of `scan` values, then bisection of every change to `tol`), at every point
+# of the Cartesian product of the other lists. Trials are ordinary runs to t_f.
+flipmap:
+  - name: A_T0            # the angle A* at which a sail starts to flip, against T0
+    vary: A
+    range: [1, 25]        # degrees
+    scale: linear
+    scan: 7               # 1, 5, ..., 25: four bisections reach 0.25 deg
+    tol: 0.25
+    t_f: 250              # classifies as t_f = 500 does on the sample of docs/diagnostics.md
+    plot: {x: T0, panels: R3}
+    R1: [0.1, 10]
+    R3: [10, 100]
+    T0: [0.01, 0.0177828, 0.0316228, 0.0562341, 0.1, 0.177828, 0.316228, 0.562341, 1]
+    tack_time: [10]
+    xi: [0]
+
 figures:
   spec: config/figures.yaml   # panels and run specs of every figure (docs/interfaces.md)
   max_runs_per_panel: null    # null = every run of every panel
@@ -92,3 +111,4 @@ threads: 1                    # per solver run (NUMBA_NUM_THREADS / OMP_NUM_THRE
 resources:                    # measured: ~220 MB and 10 s - 2 min per paper-resolution run
   steady: {runtime: 30, mem_mb: 1000}
   tack: {runtime: 120, mem_mb: 1000}
+  flipmap: {runtime: 360, mem_mb: 1000}   # one boundary point: its trials one after another

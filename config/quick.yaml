@@ -56,6 +56,20 @@ slack:
     xi: [0]
     chord: [1.9]
 
+# A small flip-boundary map (2 boundary points, coarse tol): snakemake -j2 flipmap --configfile config/quick.yaml
+flipmap:
+  - name: quick
+    vary: A
+    range: [5, 25]
+    scan: 6
+    tol: 2.5
+    t_f: 160
+    R1: [1]
+    R3: [10]
+    T0: [0.1, 1]
+    tack_time: [10]
+    xi: [0]
+
 figures:
   spec: config/figures.yaml
   max_runs_per_panel: 1
@@ -66,3 +80,4 @@ threads: 1
 resources:
   steady: {runtime: 10, mem_mb: 1000}
   tack: {runtime: 30, mem_mb: 1000}
+  flipmap: {runtime: 30, mem_mb: 1000}

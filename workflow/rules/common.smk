@@ -6,7 +6,9 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 # Snakemake puts the Snakefile's folder, the repository root, on sys.path
+from workflow.lib import flipmaps as fm
 from workflow.lib import runspec as rs
+from solver.flipmap import scan_values
 
 validate(config, schema="../schemas/config.schema.yaml")
 
@@ -242,3 +244,61 @@ def tack_args(wildcards):
 
 def resource(kind, name, default):
     return config.get("resources", {}).get(kind, {}).get(name, default)
+
+
+# ---- flip-boundary maps (config `flipmap:`; rules in flipmap.smk)
+
+def _check_flipmap(i, m):
+    key = f"flipmap[{i}] ({m['name']})"
+    vary, (lo, hi) = m["vary"], m["range"]
+    if vary in m:
+        _config_error(key, f"{vary} is the varied parameter and cannot also have a list")
+    missing = [k for k in rs.TACK_KEYS if k not in m and k != vary and k not in rs.TACK_DEFAULTS]
+    if missing:
+        _config_error(key, f"missing lists for {', '.join(missing)}")
+    if not lo < hi:
+        _config_error(f"{key}.range", f"needs lo < hi, got [{lo}, {hi}]")
+    if m["scale"] == "log" and lo <= 0:
+        _config_error(f"{key}.range", "a log scale needs lo > 0")
+    longest = max([hi] if vary == "tack_time" else m["tack_time"])
+    t_i = config["tack"]["t_i"]
+    if m["t_f"] <= t_i + longest:
+        _config_error(f"{key}.t_f", f"t_f = {m['t_f']} must exceed t_i + tack_time = {t_i + longest}")
+    for p in ("x", "panels"):
+        name = m["plot"].get(p)
+        if name is not None and (name == vary or name not in m):
+            _config_error(f"{key}.plot.{p}", f"{name!r} is not one of the map's fixed parameters")
+
+
+FLIPMAPS = {}
+for _i, _m in enumerate(config.get("flipmap", [])):
+    if _m["name"] in FLIPMAPS:
+        _config_error("flipmap", f"map name {_m['name']!r} is used twice")
+    _check_flipmap(_i, _m)
+    FLIPMAPS[_m["name"]] = _m
+FLIPMAP_POINTS = {name: fm.points(m) for name, m in FLIPMAPS.items()}
+
+
+def flipmap_tack_dir(name):
+    tag = rs.numerics_tag(config["numerics"], config["steady"], fm.tack_settings(config, FLIPMAPS[name]))
+    return f"{RES}/runs/{tag}/tack"
+
+
+def flipmap_json(name, point):
+    return f"{RES}/flipmap/{name}/{point}.json"
+
+
+def flipmap_tables_of(name):
+    return {"transitions": f"{RES}/tables/flipmap/{name}/transitions.csv",
+            "trials": f"{RES}/tables/flipmap/{name}/trials.csv"}
+
+
+def flipmap_figure_of(name):
+    return f"{RES}/figures/flipmap_{name}.png"
+
+
+def get_flipmap_steady(wildcards):
+    m = FLIPMAPS[wildcards.map]
+    scan = scan_values(*m["range"], m["scan"], m["scale"])
+    point = FLIPMAP_POINTS[wildcards.map][wildcards.point]
+    return [steady_path(s) for s in fm.static_steady(m, point, scan, R1_STEADY)]

@@ -72,6 +72,43 @@ $defs:
   tack_grids:
     type: array
     items: {$ref: "#/$defs/tack_grid"}
+  flipmap:
+    type: object
+    additionalProperties: false
+    required: [name, vary, range, tol, t_f]
+    description: >
+      one flip-boundary map (docs/diagnostics.md): the varied parameter, its range, and lists
+      of the other tack parameters whose Cartesian product gives the boundary points
+    properties:
+      name: {type: string, pattern: "^[A-Za-z0-9_]+$", description: "map name: targets flipmap_<name>, results/figures/flipmap_<name>.png"}
+      vary: {enum: [A, T0, tack_time, R1], description: the parameter whose flip boundary is searched}
+      range:
+        description: "[lo, hi] of the varied parameter"
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, minimum: 0}
+      scale: {enum: [linear, log], default: linear, description: "coarse scan and bisection in v (linear) or in log v (log)"}
+      scan: {type: integer, minimum: 6, maximum: 100, default: 7, description: values of the coarse scan, lo and hi included}
+      tol: {type: number, exclusiveMinimum: 0, description: "largest bracket width: in the units of v (linear) or as hi/lo - 1 (log)"}
+      t_f: {type: number, minimum: 150, maximum: 100000, description: "final time of the trials (runs ending before t = 150 are not classified)"}
+      max_trials: {type: integer, minimum: 6, maximum: 10000, default: 60, description: most trials of one boundary point; a bracket left wider than tol says so}
+      plot:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the figure's axes
+        properties:
+          x: {type: string, description: fixed parameter on the horizontal axis (default the first with several values)}
+          panels: {type: string, description: fixed parameter with one panel per value (default the next with several values)}
+      R1: {$ref: "#/$defs/tack_grid/properties/R1"}
+      R3: {$ref: "#/$defs/tack_grid/properties/R3"}
+      T0: {$ref: "#/$defs/tack_grid/properties/T0"}
+      A: {$ref: "#/$defs/tack_grid/properties/A"}
+      tack_time: {$ref: "#/$defs/tack_grid/properties/tack_time"}
+      xi: {$ref: "#/$defs/tack_grid/properties/xi"}
+      sigma: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 2}}
+      chord: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 2}}
   resources:
     type: object
     additionalProperties: false
@@ -137,6 +174,11 @@ properties:
   slack:
     description: slack-sail runs (fig. 16)
     $ref: "#/$defs/tack_grids"
+  flipmap:
+    description: flip-boundary maps (docs/diagnostics.md); not part of `all`, built by the `flipmap` target
+    type: array
+    default: []
+    items: {$ref: "#/$defs/flipmap"}
   figures:
     type: object
     additionalProperties: false
@@ -167,4 +209,5 @@ properties:
     properties:
       steady: {$ref: "#/$defs/resources"}
       tack: {$ref: "#/$defs/resources"}
+      flipmap: {$ref: "#/$defs/resources"}
     default: {}

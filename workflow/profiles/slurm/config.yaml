@@ -35,3 +35,7 @@ set-resources:
     runtime: 120
     mem_mb: 1000
     cpus_per_task: 1
+  flipmap_point:          # one boundary point of a flip map: its ~11 trials one after another
+    runtime: 360
+    mem_mb: 1000
+    cpus_per_task: 1

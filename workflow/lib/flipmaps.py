@@ -1,0 +1,58 @@
+"""Flip-boundary maps of the config (`flipmap:` list) -> boundary points and trial runs.
+
+A map varies one tack parameter (`vary`) over `range`; the other parameters are lists
+whose Cartesian product gives its boundary points. A point is named like a tack run
+without the varied key, e.g. ``R1=0.1_R3=10_T0=0.01_tack=10_xi=0_sigma=0_chord=2`` for a
+map in A. Each trial is an ordinary tack run (runspec.tack_name) in the run folder of the
+map's t_f; its steady shape is the preset's (runspec.initial_of).
+"""
+from . import runspec as rs
+
+NAME_KEYS = {"tack_time": "tack"}
+#: Keys of a map entry that are not tack parameters.
+MAP_KEYS = ("name", "vary", "range", "scale", "scan", "tol", "t_f", "max_trials", "plot")
+
+
+def point_name(point, vary):
+    return "_".join(f"{NAME_KEYS.get(k, k)}={rs.fmt(point[k])}" for k in rs.TACK_KEYS if k != vary)
+
+
+def points(fmap):
+    """{point name: parameters (every tack key but the varied one, floats)} of a map."""
+    vary = fmap["vary"]
+    grid = {k: v for k, v in fmap.items() if k in rs.TACK_KEYS and k != vary}
+    keys = tuple(k for k in rs.TACK_KEYS if k != vary)
+    defaults = {k: v for k, v in rs.TACK_DEFAULTS.items() if k != vary}
+    out = {}
+    for p in rs.expand_grid(grid, keys, defaults):
+        out[point_name(p, vary)] = p
+    return out
+
+
+def trial(point, vary, value):
+    """Tack spec of the trial at `value` of the varied parameter."""
+    spec = dict(point)
+    spec[vary] = float(value)
+    return rs.tack_spec(spec)
+
+
+def tack_settings(config, fmap):
+    """The `tack:` section seen by a map's trials: the preset's t_i and the map's t_f."""
+    return {"t_i": config["tack"]["t_i"], "t_f": fmap["t_f"]}
+
+
+def numerics_kwargs(numerics):
+    """`solver.numerics.Numerics` keyword arguments of a config `numerics:` section, as the
+    solver CLI receives them (common.smk: numerics_args)."""
+    keys = ["m", "delta", "save_dt", "shedding"]
+    keys += ["fixed_step", "dt"] if numerics["fixed_step"] else ["rtol", "atol", "dt_max", "dt_min"]
+    return {k: numerics[k] for k in keys}
+
+
+def static_steady(fmap, point, scan, R1_steady):
+    """Steady specs (runspec.initial_of) a point needs whatever the trials find: those of
+    the coarse scan when the varied parameter changes the steady shape (A, T0), else the
+    point's one shape."""
+    vary = fmap["vary"]
+    values = scan if vary in rs.STEADY_KEYS else [fmap["range"][0]]
+    return rs.unique([rs.initial_of(trial(point, vary, v), R1_steady) for v in values])

@@ -1,0 +1,122 @@
+# Flip-boundary maps (config `flipmap:`; docs/diagnostics.md): one job per boundary point
+# runs the search of solver/flipmap.py, whose trials are ordinary result files; then one
+# table pair and one figure per map. Not part of `all`: `snakemake -j2 flipmap`.
+
+localrules:
+    flipmap_table,
+    flipmap_tables,
+    flipmap_figure,
+    flipmap_check,
+
+
+rule flipmap_point:
+    input:
+        get_flipmap_steady,
+    output:
+        f"{RES}/flipmap/{{map}}/{{point}}.json",
+    log:
+        f"{LOGS}/flipmap/{{map}}/{{point}}.log",
+    benchmark:
+        f"{BENCH}/flipmap/{{map}}/{{point}}.tsv"
+    wildcard_constraints:
+        map="[A-Za-z0-9_]+",
+        point="[^/]+",
+    params:
+        map=lambda wildcards: FLIPMAPS[wildcards.map],
+        point=lambda wildcards: FLIPMAP_POINTS[wildcards.map][wildcards.point],
+        numerics=fm.numerics_kwargs(config["numerics"]),
+        steady=lambda wildcards: {"R1": R1_STEADY, "tf": config["steady"]["tf"],
+                                  "bump": config["steady"]["bump"]},
+        t_i=config["tack"]["t_i"],
+        steady_dir=STEADY_DIR,
+        tack_dir=lambda wildcards: flipmap_tack_dir(wildcards.map),
+    threads: config["threads"]
+    resources:
+        mem_mb=resource("flipmap", "mem_mb", 1000),
+        runtime=resource("flipmap", "runtime", 600),
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/flipmap_point.py"
+
+
+rule flipmap_table:
+    input:
+        lambda wildcards: [flipmap_json(wildcards.map, p) for p in FLIPMAP_POINTS[wildcards.map]],
+    output:
+        transitions=f"{RES}/tables/flipmap/{{map}}/transitions.csv",
+        trials=f"{RES}/tables/flipmap/{{map}}/trials.csv",
+    log:
+        f"{LOGS}/tables/flipmap_{{map}}.log",
+    wildcard_constraints:
+        map="[A-Za-z0-9_]+",
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/flipmap_table.py"
+
+
+rule flipmap_tables:
+    input:
+        transitions=[flipmap_tables_of(n)["transitions"] for n in FLIPMAPS],
+        trials=[flipmap_tables_of(n)["trials"] for n in FLIPMAPS],
+    output:
+        transitions=report(f"{RES}/tables/flipmap.csv", category="Flip-boundary maps"),
+        trials=f"{RES}/tables/flipmap_trials.csv",
+    log:
+        f"{LOGS}/tables/flipmap.log",
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/flipmap_table.py"
+
+
+rule flipmap_figure:
+    input:
+        unpack(lambda wildcards: flipmap_tables_of(wildcards.map)),
+        reference=REFERENCE_INPUT,
+        source=module_source("figures.flipmap"),
+    output:
+        png=report(f"{RES}/figures/flipmap_{{map}}.png", category="Flip-boundary maps"),
+        pdf=f"{RES}/figures/flipmap_{{map}}.pdf",
+    log:
+        f"{LOGS}/figures/flipmap_{{map}}.log",
+    wildcard_constraints:
+        map="[A-Za-z0-9_]+",
+    params:
+        map=lambda wildcards: FLIPMAPS[wildcards.map],
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/flipmap_figure.py"
+
+
+rule flipmap_check:
+    input:
+        transitions=f"{RES}/tables/flipmap.csv",
+        trials=f"{RES}/tables/flipmap_trials.csv",
+        runs=TABLES["runs"],
+    output:
+        f"{RES}/tables/flipmap_consistency.csv",
+    log:
+        f"{LOGS}/tables/flipmap_consistency.log",
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/flipmap_check.py"
+
+
+rule flipmap:
+    input:
+        rules.flipmap_tables.output,
+        [flipmap_figure_of(n) for n in FLIPMAPS],
+
+
+for _name in FLIPMAPS:
+
+    rule:
+        name:
+            f"flipmap_{_name}"
+        input:
+            flipmap_tables_of(_name).values(),
+            flipmap_figure_of(_name),
