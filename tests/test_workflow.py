@@ -235,7 +235,8 @@ def test_only_solver_runs_are_cluster_jobs(tmp_path):
     local = json.loads(proc.stdout.splitlines()[-1])
     assert {"runs_table", "steady_table", "figure", "movie", "all"} <= set(local)
     assert {rule for rule, is_local in local.items() if not is_local} == {"steady_run", "tack_run",
-                                                                          "flipmap_point"}
+                                                                          "flipmap_point",
+                                                                          "flipmap_tf_check"}
 
 
 @pytest.mark.slow

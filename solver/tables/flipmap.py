@@ -121,3 +121,21 @@ def sweep_consistency(transitions, trials, runs):
                              path=r.get("path")))
     return pd.DataFrame(rows, columns=["map", "point", "vary", "value", "sweep_class",
                                        "map_class", "consistent", "y_dist", "sweep_t_f", "path"])
+
+
+def boundary_sample(transitions, trials, n):
+    """Up to n trials at the ends of the brackets (the most marginal runs of a map), taken
+    point by point in turn, so that the sample spreads over the map."""
+    per_point = []
+    for (_, point), tr in transitions[transitions["direction"] != "none"].groupby(
+            ["map", "point"], sort=True):
+        ends = []
+        for r in tr.sort_values("lo").itertuples():
+            ends += [v for v in (r.lo, r.hi) if v not in ends]
+        per_point.append([(r.map, point, v) for v in ends])
+    keys = []
+    for k in range(max(map(len, per_point), default=0)):
+        keys += [ends[k] for ends in per_point if k < len(ends)]
+    keys = keys[:n]
+    idx = trials.set_index(["map", "point", "value"])
+    return idx.loc[keys].reset_index() if keys else trials.iloc[:0]

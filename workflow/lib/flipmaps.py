@@ -56,3 +56,19 @@ def static_steady(fmap, point, scan, R1_steady):
     vary = fmap["vary"]
     values = scan if vary in rs.STEADY_KEYS else [fmap["range"][0]]
     return rs.unique([rs.initial_of(trial(point, vary, v), R1_steady) for v in values])
+
+
+def trials(point, vary, numerics, steady, steady_dir, tack_dir, t_i, t_f, log=print):
+    """`solver.flipmap.Trials` of a point whose results go to the usual paths: steady shapes
+    in steady_dir (R1 = steady['R1']), trials in tack_dir. numerics: `numerics_kwargs`."""
+    from solver.flipmap import Trials
+    from solver.numerics import Numerics
+
+    def steady_path(A, R3, T0):
+        return f"{steady_dir}/{rs.steady_name(dict(R1=steady['R1'], R3=R3, T0=T0, A=A))}"
+
+    def tack_path(spec):
+        return f"{tack_dir}/{rs.tack_name(spec)}"
+
+    return Trials(point, vary, Numerics(**numerics).validate(), steady_path, tack_path,
+                  steady=steady, t_i=t_i, t_f=t_f, log=log)

@@ -270,6 +270,8 @@ def _check_flipmap(i, m):
             _config_error(f"{key}.plot.{p}", f"{name!r} is not one of the map's fixed parameters")
 
 
+#: What a steady run needs besides its parameters (steady_args), for the maps' own steady runs.
+STEADY_SETTINGS = {"R1": R1_STEADY, "tf": config["steady"]["tf"], "bump": config["steady"]["bump"]}
 FLIPMAPS = {}
 for _i, _m in enumerate(config.get("flipmap", [])):
     if _m["name"] in FLIPMAPS:

@@ -25,8 +25,7 @@ rule flipmap_point:
         map=lambda wildcards: FLIPMAPS[wildcards.map],
         point=lambda wildcards: FLIPMAP_POINTS[wildcards.map][wildcards.point],
         numerics=fm.numerics_kwargs(config["numerics"]),
-        steady=lambda wildcards: {"R1": R1_STEADY, "tf": config["steady"]["tf"],
-                                  "bump": config["steady"]["bump"]},
+        steady=STEADY_SETTINGS,
         t_i=config["tack"]["t_i"],
         steady_dir=STEADY_DIR,
         tack_dir=lambda wildcards: flipmap_tack_dir(wildcards.map),
@@ -104,6 +103,37 @@ rule flipmap_check:
         "../envs/sail.yaml"
     script:
         "../scripts/flipmap_check.py"
+
+
+#: Trials of the t_f check: the bracket ends, rerun to the preset's tack.t_f.
+FLIPMAP_TF_SAMPLE = 12
+
+
+rule flipmap_tf_check:
+    input:
+        unpack(lambda wildcards: flipmap_tables_of(wildcards.map)),
+    output:
+        f"{RES}/tables/flipmap/{{map}}/tf_check.csv",
+    log:
+        f"{LOGS}/tables/flipmap_{{map}}_tf_check.log",
+    wildcard_constraints:
+        map="[A-Za-z0-9_]+",
+    params:
+        n=FLIPMAP_TF_SAMPLE,
+        numerics=fm.numerics_kwargs(config["numerics"]),
+        steady=STEADY_SETTINGS,
+        t_i=config["tack"]["t_i"],
+        t_f=config["tack"]["t_f"],
+        steady_dir=STEADY_DIR,
+        tack_dir=TACK_DIR,
+    threads: config["threads"]
+    resources:
+        mem_mb=resource("flipmap", "mem_mb", 1000),
+        runtime=resource("flipmap", "runtime", 600),
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/flipmap_tf_check.py"
 
 
 rule flipmap:

@@ -16,27 +16,18 @@ with logged(snakemake.log[0]):
 
     from solver import flipmap
     from solver.files import atomic_path, plain
-    from solver.numerics import Numerics
-    from workflow.lib import runspec as rs
+    from workflow.lib import flipmaps as fm
 
     p = snakemake.params
     fmap, point = p.map, dict(p.point)
-    steady_dir, tack_dir = p.steady_dir, p.tack_dir
-
-    def steady_path(A, R3, T0):
-        return f"{steady_dir}/{rs.steady_name(dict(R1=p.steady['R1'], R3=R3, T0=T0, A=A))}"
-
-    def tack_path(spec):
-        return f"{tack_dir}/{rs.tack_name(spec)}"
-
-    print(f"map {fmap['name']}, point {snakemake.wildcards.point}: {fmap['vary']} in "
-          f"{fmap['range']} ({fmap['scale']}), scan {fmap['scan']}, tol {fmap['tol']}", flush=True)
-    trials = flipmap.Trials(point, fmap["vary"], Numerics(**p.numerics).validate(), steady_path,
-                            tack_path, steady=p.steady, t_i=p.t_i, t_f=fmap["t_f"],
-                            log=lambda s: print(s, flush=True))
+    say = lambda s: print(s, flush=True)  # noqa: E731
+    say(f"map {fmap['name']}, point {snakemake.wildcards.point}: {fmap['vary']} in "
+        f"{fmap['range']} ({fmap['scale']}), scan {fmap['scan']}, tol {fmap['tol']}")
+    trials = fm.trials(point, fmap["vary"], p.numerics, p.steady, p.steady_dir, p.tack_dir,
+                       p.t_i, fmap["t_f"], log=say)
     transitions, _ = flipmap.search(trials, *fmap["range"], fmap["scan"], fmap["tol"],
                                     fmap["scale"], fmap["max_trials"],
-                                    log=lambda s: print(s, flush=True))
+                                    log=say)
     out = dict(map=fmap["name"], point=snakemake.wildcards.point, params=point,
                vary=fmap["vary"], scale=fmap["scale"], tol=fmap["tol"], t_f=fmap["t_f"],
                trials=trials.rows,
