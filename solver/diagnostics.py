@@ -24,8 +24,15 @@ T_MIN_USABLE = 150.0
 #: Flip-time thresholds of t2 and t3 (paper, after eq. (16), eq:flipTimeRatio).
 UPSILON_T2, UPSILON_T3 = 1e-2, 1e-3
 FLIPPED, NOT_FLIPPED, INDETERMINATE = "flipped", "not_flipped", "indeterminate"
+#: A tack run whose `oscillation` exceeds this still vibrates at the end (docs/diagnostics.md,
+#: "Oscillation flag"; chosen from the sweep by benchmarks/oscillation_threshold.py).
+OSCILLATION_THRESHOLD = 0.025
+#: Degree of the polynomial trend that `oscillation` removes before measuring the swing.
+OSCILLATION_TREND_DEGREE = 3
 
 _N_FINE = 2001
+# A distance (half-chords) below which a point is on the chord line to round-off.
+_ON_CHORD = 1e-12
 
 
 @lru_cache(maxsize=16)
@@ -365,6 +372,47 @@ def classify_flip(t, x, y, t_min=T_MIN_USABLE):
     return INDETERMINATE
 
 
+def oscillation(t, x, y, t_min=T_MIN_USABLE):
+    """Sustained oscillation in the window of y_dist, eq. (15), eq:ydist (docs/diagnostics.md,
+    "Oscillation flag").
+
+    f(t) = Y(0, t), the chord-frame deflection at mid-chord (`deflection`, `y_at`). Over
+    the saved steps with t >= t_f/2: the r.m.s. amplitude sqrt(2) rms(f - p) of f about
+    its least-squares cubic p(t), divided by |mean of f| over [t_f/2, t_f] (as in y_dist).
+    The cubic takes out the slow creep of a settled membrane; an oscillation with a few
+    periods in the window passes through it (for a sinusoid the amplitude comes back).
+    NaN when the run ends before t_min, the frames are not finite or the window holds
+    too few steps or f stays on the chord line; inf when only its mean is 0.
+    """
+    t = np.asarray(t, dtype=float)
+    if t.size == 0 or t[-1] < t_min:
+        return math.nan
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if not _finite_frames(x, y):
+        return math.nan
+    keep = t >= 0.5 * t[-1]
+    if np.count_nonzero(keep) < OSCILLATION_TREND_DEGREE + 2:
+        return math.nan
+    f = np.asarray(y_at(deflection(x, y), 0.0), dtype=float).reshape(-1)
+    tw, fw = t[keep], f[keep]
+    swing = fw - np.polynomial.Polynomial.fit(tw, fw, OSCILLATION_TREND_DEGREE)(tw)
+    # r.m.s. rather than peak-to-peak: it counts the whole window (a swing that dies out
+    # after t_f/2 weighs little) and is not inflated by the cubic's misfit at the ends
+    amp = math.sqrt(2.0 * float(np.mean(swing * swing)))
+    mean = abs(_window_mean(t, f, 0.5 * t[-1]))
+    if mean <= _ON_CHORD:
+        return math.inf if amp > _ON_CHORD else math.nan
+    return amp / mean
+
+
+def is_oscillating(value):
+    """The oscillation flag: value > OSCILLATION_THRESHOLD; None when value is NaN or None."""
+    if value is None or math.isnan(value):
+        return None
+    return bool(value > OSCILLATION_THRESHOLD)
+
+
 def usable(summary, t_min=T_MIN_USABLE):
     """Whether a run enters the statistics (paper sec. 4: runs that stopped before
     t = 150 are excluded). Tack runs: t_reached >= t_min (a run that failed later
@@ -393,8 +441,9 @@ def summarize(result):
 
     Keys: every attribute of the file, then status, t_reached, y_defl, lift, drag,
     lift_noLES, drag_noLES, kappa_bar (last saved step) and, for kind == 'tack',
-    y_dist, t1, t2, t3, flip. Whatever cannot be computed (no saved step, non-finite
-    data, A = 0) is None; flip is 'indeterminate' for runs that ended before t = 150.
+    y_dist, t1, t2, t3, flip, oscillation and oscillating. Whatever cannot be computed
+    (no saved step, non-finite data, A = 0, a run that ended before t = 150 for
+    oscillation) is None; flip is 'indeterminate' for runs that ended before t = 150.
     """
     attrs = {k: plain(v) for k, v in result.attrs.items()}
     series = result.series
@@ -420,11 +469,14 @@ def summarize(result):
             out["kappa_bar"] = plain(closest_arc(xl, yl)[0])
     if attrs.get("kind") == "tack":
         out.update({"y_dist": None, "t1": None, "t2": None, "t3": None,
-                    "flip": INDETERMINATE})
+                    "flip": INDETERMINATE, "oscillation": None, "oscillating": None})
         if have and _finite_frames(x, y):
             with np.errstate(divide="ignore", invalid="ignore"):
                 out["y_dist"] = plain(y_dist(t, x, y))
                 t1, t2, t3 = flip_times(t, y)
+                osc = oscillation(t, x, y)
             out["t1"], out["t2"], out["t3"] = plain(t1), plain(t2), plain(t3)
             out["flip"] = classify_flip(t, x, y)
+            out["oscillation"] = plain(osc)
+            out["oscillating"] = is_oscillating(osc)
     return out

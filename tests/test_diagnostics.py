@@ -200,6 +200,70 @@ def test_flip_classification_on_synthetic_histories():
     assert dg.y_dist(t, x, y) < 0.05 < dg.y_dist(*still)
 
 
+# ------------------------------------------------------------------ oscillation flag
+
+def wave_history(Y_after, A_deg=10.0, t_f=300.0, dt=0.5, m=M):
+    """Chord at +A (after the tack) carrying the chord-frame deflection Y_after(alpha, t)."""
+    a = chebyshev.nodes(m)
+    t = np.arange(0.0, t_f + dt / 2, dt)
+    Y = Y_after(a[None, :], t[:, None])
+    z = -1 + (1 + a[None, :] + 1j * Y) * np.exp(1j * math.radians(A_deg))
+    return t, z.real, z.imag
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_oscillation_of_a_sustained_swing_is_its_relative_amplitude(side):
+    """Y(0, t) = side (0.25 + 0.1 sin 0.7t): amplitude 0.1 about a mean 0.25, either side."""
+    h = tack_history(lambda t: side * (0.25 + 0.1 * np.sin(0.7 * t)))
+    v = dg.oscillation(*h)
+    assert v == pytest.approx(0.1 / 0.25, rel=0.02)
+    assert dg.is_oscillating(v) is True
+
+
+def test_travelling_wave_is_oscillating():
+    """A wave running along a cambered membrane, amplitude a third of the mean at mid-chord."""
+    h = wave_history(lambda a, t: (1 - a ** 2) * (0.24 + 0.08 * np.sin(3.0 * a - 0.8 * t)))
+    v = dg.oscillation(*h)
+    assert v == pytest.approx(0.08 / 0.24, rel=0.02)
+    assert dg.is_oscillating(v) is True
+    assert dg.classify_flip(*h) == dg.NOT_FLIPPED             # on one side all along
+
+
+def test_decaying_oscillation_and_slow_creep_are_not_oscillating():
+    t, x, y = decaying = tack_history(lambda t: 0.25 + 0.05 * np.exp(-t / 30) * np.cos(t))
+    v = dg.oscillation(t, x, y)
+    assert v < 0.05 * np.exp(-150 / 30) / 0.25 * 1.1         # what is left at t_f/2 = 150
+    assert dg.is_oscillating(v) is False
+    # creeping towards its shape: the r.m.s. swing about the mean over [150, 300] is above
+    # the threshold, the measure (cubic trend removed) is not
+    creep = lambda t: 0.25 * (1 + 2 * np.exp(-t / 100))     # noqa: E731
+    tw = np.arange(150.0, 300.25, 0.5)
+    raw = np.sqrt(2) * np.std(creep(tw)) / np.mean(creep(tw))
+    assert raw > 2 * dg.OSCILLATION_THRESHOLD
+    v = dg.oscillation(*tack_history(creep))
+    assert v < 1e-2 and dg.is_oscillating(v) is False
+    assert dg.oscillation(*tack_history(lambda t: 0.25 + 0 * t)) == pytest.approx(0, abs=1e-12)
+
+
+def test_a_membrane_rocking_across_its_chord_is_oscillating():
+    h = tack_history(lambda t: 0.3 * np.cos(0.2 * t))
+    assert dg.oscillation(*h) > 1.0 and dg.classify_flip(*h) == dg.INDETERMINATE
+
+
+def test_oscillation_of_short_nonfinite_or_undefined_runs_is_nan():
+    assert math.isnan(dg.oscillation(*tack_history(lambda t: 0.3 + 0 * t, t_f=120.0)))
+    t, x, y = tack_history(lambda t: 0.3 + 0.1 * np.sin(t))
+    y[-1, 3] = np.nan
+    assert math.isnan(dg.oscillation(t, x, y))
+    # four saved steps in [150, 300]: too few for a cubic trend and a swing
+    assert math.isnan(dg.oscillation(*tack_history(lambda t: 0.3 + 0.1 * np.sin(t), dt=50.0)))
+    # mid-chord at rest on the chord line (a node there): no mean to compare with
+    h = wave_history(lambda a, t: 0.1 * a * (1 - a ** 2) * np.sin(0.7 * t))
+    assert math.isnan(dg.oscillation(*h))
+    assert dg.is_oscillating(math.nan) is None and dg.is_oscillating(None) is None
+    assert dg.is_oscillating(math.inf) is True
+
+
 # ------------------------------------------------------------------------ summary
 
 def make_result(kind="tack", t_f=300.0, amp=lambda t: -0.3 + 0 * t, status="completed"):
@@ -221,7 +285,7 @@ def make_result(kind="tack", t_f=300.0, amp=lambda t: -0.3 + 0 * t, status="comp
 
 BASE_KEYS = {"status", "t_reached", "y_defl", "lift", "drag", "lift_noLES", "drag_noLES",
              "kappa_bar"}
-TACK_KEYS = {"y_dist", "t1", "t2", "t3", "flip"}
+TACK_KEYS = {"y_dist", "t1", "t2", "t3", "flip", "oscillation", "oscillating"}
 
 
 def test_summarize_tack_roundtrip(tmp_path):
@@ -236,8 +300,17 @@ def test_summarize_tack_roundtrip(tmp_path):
     assert s["flip"] == "flipped" and s["y_dist"] < 1e-12
     assert s["t_reached"] == 300.0 and s["lift"] == pytest.approx(0.5)
     assert s["y_defl"] == pytest.approx(0.3, rel=1e-12)
-    assert all(type(s[k]) is float for k in ("y_dist", "t1", "t2", "t3", "kappa_bar", "lift"))
+    assert all(type(s[k]) is float for k in ("y_dist", "t1", "t2", "t3", "kappa_bar", "lift",
+                                             "oscillation"))
+    assert s["oscillation"] == pytest.approx(0.0, abs=1e-12) and s["oscillating"] is False
     assert dg.usable(s)
+
+
+def test_summarize_flags_a_flipped_membrane_that_keeps_swinging():
+    s = dg.summarize(make_result(amp=lambda t: -0.25 + 0.1 * np.sin(0.7 * t)))
+    json.dumps(s, allow_nan=False)
+    assert s["flip"] == "flipped" and s["oscillating"] is True
+    assert s["oscillation"] == pytest.approx(0.4, rel=0.02)
 
 
 def test_summarize_steady_has_no_tack_keys():
@@ -253,6 +326,7 @@ def test_summarize_failed_or_short_run(t_f):
     json.dumps(s, allow_nan=False)
     assert BASE_KEYS | TACK_KEYS <= set(s)
     assert s["flip"] == "indeterminate" and not dg.usable(s)
+    assert s["oscillation"] is None and s["oscillating"] is None
     if t_f == 0.0:
         assert s["t_reached"] is None and s["y_defl"] is None and s["y_dist"] is None
 
@@ -263,6 +337,7 @@ def test_summarize_nonfinite_frame():
     s = dg.summarize(res)
     json.dumps(s, allow_nan=False)
     assert s["y_defl"] is None and s["y_dist"] is None and s["flip"] == "indeterminate"
+    assert s["oscillation"] is None and s["oscillating"] is None
 
 
 @pytest.mark.parametrize("turn", [-0.7, 0.3, 2.0])
