@@ -1,6 +1,7 @@
 """solver.tables: runs.csv / steady.csv rows from result files."""
 import math
 import os
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -59,6 +60,33 @@ def test_runs_table_has_one_row_per_run_and_every_column(tack_files, tmp_path):
     for col in ("y_defl", "flip", "t_reached"):
         assert back[col].notna().all(), col
     assert set(back["flip"]) <= {"flipped", "not_flipped", "indeterminate"}
+
+
+def test_runs_table_has_the_oscillation_flag(tmp_path):
+    """A membrane that settles after its flip and one that keeps swinging by 30 % of its
+    mean at mid-chord after it: the columns hold the measure and the flag."""
+    still = _result(tmp_path / "still.h5", "tack", **TACK)
+    res = io.load(still)
+    t = res.series["t"]
+    res.series["y"] = res.series["y"] * (1 + 0.3 * np.where(t > 20, np.sin(0.9 * t), 0))[:, None]
+    swinging = tmp_path / "swinging.h5"
+    io.write_result(swinging, io.Result(attrs={**res.attrs, "R1": 100.0}, alpha=res.alpha,
+                                        series=res.series))
+    out = tmp_path / "runs.csv"
+    tables.write_runs_table([still, str(swinging)], out)
+    back = pd.read_csv(out)
+    assert {"oscillation", "oscillating"} <= set(back.columns)
+    assert list(back["R1"]) == [1.0, 100.0]
+    assert list(back["oscillating"]) == [False, True]
+    assert back["oscillation"][0] == pytest.approx(0.0, abs=1e-12)
+    assert back["oscillation"][1] > 0.1
+    assert set(back["flip"]) == {"flipped"}
+
+
+def test_runs_columns_are_documented():
+    text = (Path(__file__).resolve().parents[1] / "docs" / "interfaces.md").read_text()
+    listed = text.split("`TACK_RESULTS` (summary keys: ")[1].split(")")[0]
+    assert [c.strip() for c in listed.split(",")] == list(tables.TACK_RESULTS)
 
 
 def test_steady_table(tmp_path):

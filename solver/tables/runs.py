@@ -17,7 +17,8 @@ TACK_PARAMS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord", "t_i"
                "m", "dt", "delta", "save_dt")
 #: Result columns of runs.csv (summary keys, docs/interfaces.md).
 TACK_RESULTS = ("status", "status_reason", "t_reached", "y_defl", "y_dist", "t1", "t2", "t3",
-                "flip", "lift", "drag", "lift_noLES", "drag_noLES", "kappa_bar")
+                "flip", "oscillation", "oscillating", "lift", "drag", "lift_noLES", "drag_noLES",
+                "kappa_bar")
 #: Parameter and result columns of steady.csv.
 STEADY_PARAMS = ("R1", "R3", "T0", "A", "eta", "t_f", "m", "dt", "delta")
 STEADY_RESULTS = ("status", "status_reason", "t_reached", "steady_converged", "y_defl",
