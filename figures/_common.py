@@ -126,6 +126,17 @@ class Run:
         f = self.summary.get("flip")
         return f if isinstance(f, str) else None
 
+    @property
+    def oscillating(self):
+        """The summary's oscillation flag: True, False, or None when it was not computed."""
+        v = self.summary.get("oscillating")
+        return v if isinstance(v, bool) else None
+
+    @property
+    def settled_flip(self):
+        """Fig. 7's mark class, `settled_flip(flip, oscillating)` of this run."""
+        return settled_flip(self.flip, self.oscillating)
+
     # --- helpers for plots ---------------------------------------------------------------
     def index_at(self, time):
         """Index of the saved step nearest to `time` (clipped to the saved range)."""
@@ -189,6 +200,21 @@ def fmt_num(v):
         if abs(e - round(e)) < 1e-9 and (v < 0.1 or v >= 100):
             return f"$10^{{{int(round(e))}}}$"
     return f"{v:g}"
+
+
+def settled_flip(flip, oscillating):
+    """The flip class of a run that has settled, 'indeterminate' for one that has not.
+
+    'flipped' / 'not_flipped' only when the run is not oscillating (oscillating is False);
+    a run that keeps oscillating, whose flag could not be computed (ended before t = 150)
+    or whose flip class is already indeterminate gives 'indeterminate' (fig. 7's "?").
+    None when there is no flip class.
+    """
+    if flip is None:
+        return None
+    if oscillating is False and flip in (diagnostics.FLIPPED, diagnostics.NOT_FLIPPED):
+        return flip
+    return diagnostics.INDETERMINATE
 
 
 def load_run(path):

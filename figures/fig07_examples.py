@@ -2,7 +2,9 @@
 
 Top row (a)-(e): membrane snapshots arrayed vertically, downward with time, gray to black,
 over t in [2, 100]. Bottom row (a1)-(e1): y(alpha,t) colour maps over the same interval,
-tack interval marked by black hash marks, flip class as check / ? / x.
+tack interval marked by black hash marks, and the mark of `_common.settled_flip`: check
+(flipped and settled), x (not flipped and settled), ? (still oscillating at the end,
+indeterminate, or ended before t = 150); a failed run also says where it failed.
 Panels: a..e, one tack run each (config/figures.yaml).
 """
 import matplotlib.pyplot as plt
@@ -29,7 +31,11 @@ def make(inputs, tables, output):
             ax.set_title(run.label(("R1", "R3", "T0")) + "\n" + run.label(("A", "xi")),
                          fontsize=6, pad=14)
         axm = fig.add_subplot(gs[1, j])
-        q = _draw.ymap(axm, run, T_RANGE, vlim, ylabel=(j == 0))
+        # the paper's "?" is a membrane that keeps oscillating, so the mark is the
+        # settled flip class, not the flip class alone as in the other maps
+        q = _draw.ymap(axm, run, T_RANGE, vlim, mark=False, ylabel=(j == 0))
+        if q is not None:
+            style.flip_mark(axm, run.settled_flip)
         qm = qm or q
         style.panel_label(axm, f"({key}1)")
         map_axes.append(axm)

@@ -69,7 +69,9 @@ def write_steady(path, R3=10.0, T0=0.1, A=10.0, nt=40):
 
 
 def write_tack(path, flips=True, R1=1.0, R3=10.0, T0=0.1, A=10.0, tack_time=10.0, xi=0.0,
-               sigma=0.0, chord=2.0, tf=60.0, nt=61, fail_at=None):
+               sigma=0.0, chord=2.0, tf=60.0, nt=61, fail_at=None, swing=0.0):
+    """A tack that flips or not; `swing` > 0 makes the hump keep swinging by that fraction
+    of itself after the tack (sin 0.9t), without ever crossing the chord."""
     a, x0, y0 = _hump(A)
     t = np.linspace(0, tf, nt)
     ti = 5.0
@@ -80,10 +82,12 @@ def write_tack(path, flips=True, R1=1.0, R3=10.0, T0=0.1, A=10.0, tack_time=10.0
         c = 1 - 2 * np.clip((t - ti - 0.5 * tack_time) / tack_time, 0, 1)
         c = c + 0.15 * np.exp(-np.clip(t - ti - tack_time, 0, None) / 8) * np.sin(t) * (t > ti)
         c[-5:] = -1.0
+        c = c * (1 + swing * np.sin(0.9 * t) * (t > ti + tack_time))
         y = c[:, None] * y0[None, :]
     else:
         shift = (np.sin(theta) - np.sin(-math.radians(A)))[:, None] * (a + 1)[None, :]
-        y = y0[None, :] + shift
+        grow = 1 + swing * np.sin(0.9 * t) * (t > ti + tack_time)
+        y = grow[:, None] * y0[None, :] + shift
     x = np.tile(x0, (nt, 1))
     status, reason, reached = "completed", "", tf
     if fail_at is not None:
@@ -477,6 +481,30 @@ def test_fig07_maps_and_snapshots_are_the_runs(data, monkeypatch):
         off = _offsets(ax, res.series["x"], res.series["y"])
         assert len(off) > 1 and len(off) == len(ax.get_lines())
         assert np.all(np.diff([c for _, c in off]) < 0)       # later snapshots lower down
+
+
+def test_fig07_marks_settled_flips_and_question_marks_the_rest(data, tmp_path, monkeypatch):
+    """Runs to t = 200: settled unflipped (x), swinging unflipped (?), failed at t = 20 (?
+    and the failure), settled flipped (check), swinging flipped (?)."""
+    from figures import fig07_examples, style
+    kw = dict(tf=200.0, nt=201)
+    files = {"a": dict(flips=False, **kw), "b": dict(flips=False, swing=0.3, **kw),
+             "d": dict(flips=True, **kw), "e": dict(flips=True, swing=0.3, **kw)}
+    inputs = {"c": [str(data / "failed.h5")]}
+    for key, opts in files.items():
+        inputs[key] = [str(tmp_path / f"{key}.h5")]
+        write_tack(inputs[key][0], **opts)
+    figs = []
+    monkeypatch.setattr(style, "save", lambda fig, out: (figs.append(fig), Path(out))[1])
+    fig07_examples.make(inputs, {}, "unused.png")
+    want = {"a": "\u2717", "b": "?", "c": "?", "d": "\u2713", "e": "?"}
+    for key, mark in want.items():
+        texts = [t.get_text() for t in _labelled(figs[0], f"({key}1)").texts]
+        assert [t for t in texts if t in ("\u2713", "\u2717", "?")] == [mark], key
+        assert any(t.startswith("failed at t=20") for t in texts) == (key == "c"), key
+    # the flip class alone would have marked the swinging runs as settled ones
+    assert _summary(inputs["b"][0])["flip"] == "not_flipped"
+    assert _summary(inputs["e"][0])["flip"] == "flipped"
 
 
 def test_fig08_ranking_is_y_dist_of_the_usable_runs_in_descending_order(data, monkeypatch):
