@@ -5,7 +5,8 @@ combination of the other fixed parameters. Every transition of results/tables/fl
 is drawn at its bracket's midpoint with the bracket as error bar: filled circles
 not_flipped -> flipped, open squares flipped -> not_flipped, crosses for a bracket with an
 oscillating, indeterminate or failed end. The line joins, per curve, the lowest
-not_flipped -> flipped transition (the onset of flipping). A point without transition
+transition out of not_flipped (the onset of flipping, directly or through a band of
+indeterminate or oscillating runs). A point without transition
 gets a triangle at the end of the range: pointing down when it flips everywhere (the
 boundary lies below), up when it never flips. For a map of A against T0 with panels in
 R3, the paper's Table I cells are squares behind the curves, coloured by its % flipped
@@ -23,6 +24,7 @@ from ._common import PARAM_LABELS, read_table
 CURVE_COLORS = (style.BLUE_DARK, style.ORANGE, style.GREEN, style.MAGENTA, style.PURPLE,
                 style.CYAN, style.GOLD, style.RED)
 CURVE_STYLES = ("-", "--", ":", "-.")
+NOT_FLIPPED = "not_flipped"
 ONSET = "not_flipped->flipped"
 RELEASE = "flipped->not_flipped"
 
@@ -87,7 +89,7 @@ def make(fmap, transitions_csv, trials_csv, reference, output):
                                   ("s", "white") if r.direction == RELEASE else ("x", color))
                     ax.errorbar(xv, r.mid, yerr=[[r.mid - r.lo], [r.hi - r.mid]], fmt=mark,
                                 color=color, mfc=face, ms=4, capsize=2, lw=0.8, zorder=3)
-                first = gp[gp["direction"] == ONSET]
+                first = gp[gp["class_lo"] == NOT_FLIPPED]
                 if len(first):
                     onset.append((xv, float(first["mid"].min())))
             if onset:
@@ -103,14 +105,19 @@ def make(fmap, transitions_csv, trials_csv, reference, output):
         if not len(sub):
             style.placeholder(ax, "no transitions in the table")
     axes[0][0].set_ylabel(f"${PARAM_LABELS.get(vary, vary)}$" + (" (deg)" if vary == "A" else ""))
-    handles, labels = axes[0][0].get_legend_handles_labels()
+    handles, labels = [], []
+    for ax in axes[0]:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
     k = dict(ls="none", color="0.3", ms=4)
     keys = [plt.Line2D([], [], marker="o", label="not flipped \u2192 flipped", **k),
             plt.Line2D([], [], marker="s", mfc="white", label="flipped \u2192 not flipped", **k),
             plt.Line2D([], [], marker="x", label="oscillating, ? or failed end", **k),
             plt.Line2D([], [], marker="v", label="flips over the whole range", **k),
             plt.Line2D([], [], marker="^", label="never flips in the range", **k)]
-    axes[0][0].add_artist(axes[0][0].legend(handles=keys, loc="upper left", frameon=False,
+    axes[0][0].add_artist(axes[0][0].legend(handles=keys, loc="lower left", frameon=False,
                                             fontsize=5.5))
     if handles:
         axes[0][-1].legend(handles, labels, loc="upper right", frameon=False)
