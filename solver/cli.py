@@ -1,16 +1,18 @@
-"""Command-line interface: `python -m solver {steady,tack,summary} ...` (see --help).
+"""Command-line interface: `python -m solver {steady,tack,summary,batch} ...` (see --help).
 
 Exit status: 0 on success (also when the physics failed: the run is then stored with
 status 'failed'), 2 for bad input (one line naming the parameter; nothing is written),
-1 for an unexpected error (a bug).
+1 for an unexpected error (a bug). `batch` returns the largest status of its runs.
 """
 import argparse
 import json
 import math
 import os
 import re
+import shlex
 import sys
 import tempfile
+import traceback
 from pathlib import Path
 
 from .numerics import SHEDDING, Numerics
@@ -186,6 +188,20 @@ def build_parser():
 
     u = sub.add_parser("summary", help="print one JSON object with status, parameters and diagnostics")
     u.add_argument("file", help="result HDF5 file")
+
+    b = sub.add_parser("batch", help="several steady/tack runs one after another in one process",
+                       description="Run each CMD, one quoted 'steady ...' or 'tack ...' command "
+                                   "line (the arguments of python -m solver), in this process, "
+                                   "one after another: the start-up (imports, compiled kernels) "
+                                   "is paid once. Every run is checked, checkpointed and written "
+                                   "as on its own; a run with bad input or a crash does not stop "
+                                   "the others. One status line per run on stderr; the exit "
+                                   "status is the largest of the runs'.",
+                       epilog="example: python -m solver batch 'tack --initial s.h5 --R1 1 "
+                              "--tack-time 10 -o a.h5' 'tack --initial s.h5 --R1 10 "
+                              "--tack-time 10 -o b.h5'")
+    b.add_argument("commands", nargs="+", metavar="CMD",
+                   help="one run: 'steady ...' or 'tack ...', quoted as one argument")
     return p
 
 
@@ -283,10 +299,56 @@ def main(argv=None):
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
+        if args.command == "batch":
+            return _batch(args.commands)
         return _dispatch(args)
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+
+
+#: Subcommands a batch may run.
+BATCH_COMMANDS = ("steady", "tack")
+
+
+def _output_of(argv):
+    """The -o path of a run's argument list, or None."""
+    for i, tok in enumerate(argv):
+        if tok in ("-o", "--output") and i + 1 < len(argv):
+            return argv[i + 1]
+        if tok.startswith("--output="):
+            return tok.split("=", 1)[1]
+    return None
+
+
+def _batch(commands):
+    worst = 0
+    for i, command in enumerate(commands, 1):
+        run = f"run {i}/{len(commands)}"
+        try:
+            try:
+                argv = shlex.split(command)
+            except ValueError as exc:
+                raise InputError(f"cannot split the command line ({exc})") from None
+            out = _output_of(argv)
+            if out is not None:
+                run += f" (-o {out})"
+            if not argv or argv[0] not in BATCH_COMMANDS:
+                got = repr(argv[0]) if argv else "an empty command"
+                raise InputError(f"a batch command starts with {' or '.join(BATCH_COMMANDS)}, "
+                                 f"got {got}")
+            status = _dispatch(build_parser().parse_args(argv))
+        except InputError as exc:
+            print(f"error: {run}: {exc}", file=sys.stderr)
+            status = 2
+        except SystemExit as exc:       # --help inside a command
+            status = 0 if exc.code is None else exc.code if isinstance(exc.code, int) else 1
+        except Exception:               # a bug in one run: report it, run the others
+            traceback.print_exc()
+            status = 1
+        print(f"batch {run}: exit status {status}", file=sys.stderr, flush=True)
+        worst = max(worst, status)
+    return worst
 
 
 def _dispatch(args):

@@ -8,6 +8,7 @@ import contextlib
 import io as textio
 import json
 import math
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -474,3 +475,87 @@ def test_bug_exits_nonzero_real_command_line(tmp_path):
                        timeout=120)
     assert r.returncode == 1 and "Traceback" in r.stderr and "a bug" in r.stderr
     assert files_under(tmp_path) == []
+
+
+# ------------------------------------------------------------------ batch: several runs per process
+
+def _datasets(path):
+    with h5py.File(path, "r") as f:
+        return {k: f[k][()] for k in f if isinstance(f[k], h5py.Dataset) and k != "wall_time"}
+
+
+def test_batch_runs_each_command_as_on_its_own(inputs, tmp_path):
+    """Results of a batch are bitwise those of separate processes; a run with bad input
+    is reported with its -o path and flag, and the runs after it still run."""
+    tack = _argv(TACK, {"--quiet": None}, inputs, "{out}")
+    cmds = [shlex.join(tack).format(out=tmp_path / name) for name in ("a.h5", "a2.h5")]
+    cmds.insert(1, shlex.join(_argv(TACK, {"--R1": "0"}, inputs, tmp_path / "bad.h5")))
+    r = subprocess.run([sys.executable, "-m", "solver", "batch", *cmds], capture_output=True,
+                       text=True, cwd=REPO, timeout=300)
+    assert r.returncode == 2, r.stderr
+    lines = [line for line in r.stderr.splitlines() if line.startswith(("error:", "batch"))]
+    assert lines[1] == f"error: run 2/3 (-o {tmp_path / 'bad.h5'}): --R1 must be > 0, got 0"
+    assert [line.rsplit(" ", 1)[-1] for line in lines if line.startswith("batch")] == ["0", "2", "0"]
+    assert "Traceback" not in r.stderr and not (tmp_path / "bad.h5").exists()
+    alone = tmp_path / "alone.h5"
+    r = subprocess.run([sys.executable, "-m", "solver", *_argv(TACK, {}, inputs, alone)],
+                       capture_output=True, text=True, cwd=REPO, timeout=300)
+    assert r.returncode == 0, r.stderr
+    ref = _datasets(alone)
+    for name in ("a.h5", "a2.h5"):
+        got = _datasets(tmp_path / name)
+        assert got.keys() == ref.keys()
+        assert all(np.array_equal(got[k], ref[k], equal_nan=True) for k in ref), name
+    assert sio.read_attrs(tmp_path / "a2.h5")["R1"] == 1.0
+    assert not list(tmp_path.glob("*.ckpt"))
+
+
+@pytest.mark.parametrize("cmds,needle", [
+    (["summary {steady}"], "run 1/1: a batch command starts with steady or tack, got 'summary'"),
+    (["batch 'tack -o x.h5'"], "got 'batch'"),
+    ([""], "got an empty command"),
+    (["tack --initial '{steady}"], "run 1/1: cannot split the command line"),
+    (["tack --initial {steady} --R1 1 --tack-time 2 --tf 8 --xi 0.5 -o {out}"],
+     "run 1/1 (-o {out}): --xi"),
+    (["steady --R3 10 --T0 1 --A 95 --output={out}"], "run 1/1 (-o {out}): --A"),
+    (["steady --R3 10 --T0 1 -o {out}"],
+     "run 1/1 (-o {out}): the following arguments are required: --A"),
+])
+def test_batch_bad_command(inputs, tmp_path, cmds, needle):
+    names = dict({k: str(v) for k, v in inputs.items()}, out=str(tmp_path / "o.h5"))
+    rc, stdout, err = run_cli(["batch", *[c.format(**names) for c in cmds]])
+    assert rc == 2 and stdout == ""
+    first, status = err.splitlines()
+    assert first.startswith("error: ") and needle.format(**names) in first, err
+    assert status == f"batch {first[len('error: '):].split(':')[0]}: exit status 2"
+    assert files_under(tmp_path) == []
+
+
+def test_batch_needs_a_command_and_has_help():
+    rc, _, err = run_cli(["batch"])
+    assert_input_error(rc, err, "CMD")
+    with pytest.raises(SystemExit) as e:
+        run_cli(["batch", "--help"])
+    assert e.value.code == 0
+
+
+def test_batch_runs_the_others_after_a_crash(inputs, tmp_path, monkeypatch):
+    """A bug in one run: its traceback, status 1, the next run still written; exit 1."""
+    real = simulation.Simulation.step
+    calls = {"n": 0}
+
+    def step(self, h, max_error=None):
+        if self.R1 == 10.0:
+            raise KeyError("a bug")
+        calls["n"] += 1
+        return real(self, h, max_error)
+    monkeypatch.setattr(simulation.Simulation, "step", step)
+    base = _argv(TACK, {"--no-checkpoint": True}, inputs, "{out}")
+    bug = shlex.join(with_flags(base, {"--R1": "10"})).format(out=tmp_path / "bug.h5")
+    good = shlex.join(base).format(out=tmp_path / "good.h5")
+    with np.errstate(all="ignore"):
+        rc, _, err = run_cli(["batch", bug, good])
+    assert rc == 1 and "Traceback" in err and "a bug" in err
+    assert err.splitlines()[-2:] == [f"batch run 1/2 (-o {tmp_path / 'bug.h5'}): exit status 1",
+                                     f"batch run 2/2 (-o {tmp_path / 'good.h5'}): exit status 0"]
+    assert files_under(tmp_path) == ["good.h5"] and calls["n"] > 0
