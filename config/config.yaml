@@ -106,6 +106,7 @@ figures:
   max_movies: null            # null = every movie of the spec
 
 threads: 1                    # per solver run (NUMBA_NUM_THREADS / OMP_NUM_THREADS)
+bundle: 6                     # set runs per job (python -m solver batch); 1 = one job per run
 
 # Default resources of the run rules (the SLURM profile may override them).
 resources:                    # measured: ~220 MB and 10 s - 2 min per paper-resolution run

@@ -76,6 +76,7 @@ figures:
   max_movies: 1
 
 threads: 1
+bundle: 6          # its 4 set runs share one initial shape: one job
 
 resources:
   steady: {runtime: 10, mem_mb: 1000}

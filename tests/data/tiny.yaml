@@ -59,3 +59,4 @@ figures:
   max_movies: 1
 
 threads: 1
+bundle: 3          # the 4 set runs in two jobs of 2

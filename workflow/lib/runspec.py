@@ -129,3 +129,24 @@ def initial_of(tack, R1_steady):
     """Steady spec whose shape a tack run starts from (R1 does not affect steady shapes)."""
     return {"R1": float(R1_steady), "R3": tack["R3"], "T0": tack["T0"], "A": tack["A"]}
 
+
+
+def bundles(runs, size, R1_steady):
+    """Tack runs grouped by initial shape, each group cut into as few parts of at most `size`
+    runs as it takes, sizes differing by at most one: {name: [runs]}, in the order of `runs`.
+    A name gives the shape, the part and its number of runs: R3=10_T0=0.1_A=5_part1of5_6runs."""
+    groups = {}
+    for s in runs:
+        shape = initial_of(s, R1_steady)
+        key = "_".join(f"{k}={fmt(shape[k])}" for k in STEADY_KEYS)
+        groups.setdefault(key, []).append(s)
+    out = {}
+    for key, group in groups.items():
+        parts = -(-len(group) // size)
+        small, extra = divmod(len(group), parts)
+        start = 0
+        for j in range(parts):
+            n = small + (j < extra)
+            out[f"{key}_part{j + 1}of{parts}_{n}runs"] = group[start:start + n]
+            start += n
+    return out

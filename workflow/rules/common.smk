@@ -1,4 +1,5 @@
 # Configuration checks, run lists and input functions. Run naming: workflow/lib/runspec.py.
+import shlex
 from pathlib import Path
 
 import yaml
@@ -234,12 +235,31 @@ def steady_args(wildcards):
     return " ".join(args)
 
 
-def tack_args(wildcards):
+def tack_args(spec):
+    """Flags of one tack run besides --initial and -o; spec: a run dict or tack_run's wildcards."""
     t = config["tack"]
     return " ".join([
-        f"--R1 {wildcards.R1}", f"--tack-time {wildcards.tack_time}", f"--xi {wildcards.xi}",
-        f"--sigma {wildcards.sigma}", f"--chord {wildcards.chord}",
+        f"--R1 {rs.fmt(spec['R1'])}", f"--tack-time {rs.fmt(spec['tack_time'])}",
+        f"--xi {rs.fmt(spec['xi'])}", f"--sigma {rs.fmt(spec['sigma'])}",
+        f"--chord {rs.fmt(spec['chord'])}",
         f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}"] + numerics_args())
+
+
+def batch_commands(runs):
+    """params of a bundle rule: its runs as the arguments of `python -m solver batch`. A
+    function of input and output, which Snakemake does not record: a bundle that gains or
+    loses runs does not rerun its finished ones (a run's path names all its parameters)."""
+    def commands(wildcards, input, output):
+        return " ".join(shlex.quote(f"tack --initial {shlex.quote(input.initial)} {tack_args(s)} "
+                                    f"-o {shlex.quote(out)}") for s, out in zip(runs, output))
+    return commands
+
+
+def solver_shell(command):
+    """Shell command of a solver job: `python3 -m solver COMMAND`, with the job's threads
+    (config `threads`) for numba and the BLAS libraries, and its output in the log."""
+    return ("NUMBA_NUM_THREADS={threads} OMP_NUM_THREADS={threads} MKL_NUM_THREADS={threads} "
+            f"OPENBLAS_NUM_THREADS={{threads}} python3 -m solver {command} > {{log}} 2>&1")
 
 
 def resource(kind, name, default):

@@ -18,9 +18,7 @@ rule steady_run:
     conda:
         "../envs/sail.yaml"
     shell:
-        "NUMBA_NUM_THREADS={threads} OMP_NUM_THREADS={threads} MKL_NUM_THREADS={threads} "
-        "OPENBLAS_NUM_THREADS={threads} "
-        "python3 -m solver steady {params.args} -o {output} > {log} 2>&1"
+        solver_shell("steady {params.args} -o {output}")
 
 
 rule steady:

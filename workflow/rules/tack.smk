@@ -1,5 +1,14 @@
-# Tacking runs: one rule for the sweep, overshoot (figs. 14-15), slack (fig. 16) and figure runs.
-# A run's path is a function of its parameters only, so members shared by several sets are built once.
+# Tacking runs. A run's path is a function of its parameters only, so members shared by several
+# sets are built once. The sweep, overshoot (figs. 14-15) and slack (fig. 16) runs go `bundle`
+# to a job (config/README.md): one rule per bundle, with the bundle's result files as explicit
+# outputs, which Snakemake prefers to tack_run's pattern. tack_run makes the rest (figure-only
+# runs, and every run with `bundle: 1`).
+
+#: Bundles of the set runs, {name: runs}; runs of one initial shape each, so a bundle has one input.
+TACK_BUNDLES = {}
+if config["bundle"] > 1:
+    TACK_BUNDLES = {name: runs for name, runs in
+                    rs.bundles(SET_RUNS, config["bundle"], R1_STEADY).items() if len(runs) > 1}
 
 
 rule tack_run:
@@ -20,9 +29,32 @@ rule tack_run:
     conda:
         "../envs/sail.yaml"
     shell:
-        "NUMBA_NUM_THREADS={threads} OMP_NUM_THREADS={threads} MKL_NUM_THREADS={threads} "
-        "OPENBLAS_NUM_THREADS={threads} "
-        "python3 -m solver tack --initial {input.initial} {params.args} -o {output} > {log} 2>&1"
+        solver_shell("tack --initial {input.initial} {params.args} -o {output}")
+
+
+for _i, (_name, _runs) in enumerate(TACK_BUNDLES.items()):
+
+    rule:
+        name:
+            f"tack_bundle_{_i}"
+        input:
+            initial=steady_path(rs.initial_of(_runs[0], R1_STEADY)),
+        output:
+            [tack_path(s) for s in _runs],
+        log:
+            f"{LOGS}/runs/{TAG}/tack/bundles/{_name}.log",
+        benchmark:
+            f"{BENCH}/runs/{TAG}/tack/bundles/{_name}.tsv"
+        params:
+            commands=batch_commands(_runs),
+        threads: config["threads"]
+        resources:
+            mem_mb=resource("tack", "mem_mb", 4000),
+            runtime=len(_runs) * resource("tack", "runtime", 720),
+        conda:
+            "../envs/sail.yaml"
+        shell:
+            solver_shell("batch {params.commands}")
 
 
 rule sweep:

@@ -202,6 +202,14 @@ properties:
     minimum: 1
     maximum: 256
     description: threads per solver run (NUMBA_NUM_THREADS, OMP_NUM_THREADS)
+  bundle:
+    type: integer
+    minimum: 1
+    maximum: 1000
+    default: 6
+    description: >
+      most tack runs of the sweep, overshoot and slack sets per job, run one after another
+      by `python -m solver batch` (runs of one initial shape per job); 1 = one job per run
   resources:
     type: object
     additionalProperties: false
