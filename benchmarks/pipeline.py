@@ -4,12 +4,14 @@
                                   [--no-run] [--write-docs]
 
 Runs `python3 -m snakemake -j J TARGET [--configfile ...]` (skipped with --no-run), then
-sums the `benchmark:` files of the steady and tack runs under the preset's results_dir.
+sums the `benchmark:` files of the steady and tack jobs under the preset's results_dir: one
+per run, or one per bundle of tack runs (`tack/bundles/<name>_<n>runs.tsv`, config `bundle`).
 Prints the machine and a markdown table; --write-docs puts it in docs/performance.md as the
 block `pipeline_<preset>`. Time it from an empty results_dir to measure a full build.
 """
 import argparse
 import csv
+import re
 import subprocess
 import sys
 import time
@@ -36,13 +38,19 @@ def _num(x):
         return float("nan")
 
 
+#: A bundle's benchmark file names its number of runs (workflow/lib/runspec.py, `bundles`).
+BUNDLE_RUNS = re.compile(r"_(\d+)runs\.tsv$")
+
+
 def job_rows(res, kind):
-    """(wall s, cpu s, max RSS MB) of every run of `kind` ('steady' or 'tack')."""
+    """(runs, wall s, cpu s, max RSS MB) of every job of `kind` ('steady' or 'tack')."""
     rows = []
-    for f in sorted((res / "benchmarks" / "runs").glob(f"*/{kind}/*.tsv")):
+    for f in sorted((res / "benchmarks" / "runs").glob(f"*/{kind}/**/*.tsv")):
+        bundle = BUNDLE_RUNS.search(f.name) if f.parent.name == "bundles" else None
         with open(f, newline="") as fh:
             for r in csv.DictReader(fh, delimiter="\t"):
-                rows.append((_num(r["s"]), _num(r["cpu_time"]), _num(r["max_rss"])))
+                rows.append((int(bundle.group(1)) if bundle else 1, _num(r["s"]),
+                             _num(r["cpu_time"]), _num(r["max_rss"])))
     return rows
 
 
@@ -66,14 +74,15 @@ def main():
         subprocess.run(cmd, cwd=ROOT, check=True)
         wall = time.perf_counter() - t0
         lines += [f"Wall time of `{' '.join(['snakemake'] + cmd[3:])}`: {wall:.0f} s.", ""]
-    lines += ["| jobs | n | sum of wall | sum of CPU | mean CPU | max CPU | peak RSS |",
-              "|---|---|---|---|---|---|---|"]
+    lines += ["| kind | runs | jobs | sum of wall | sum of CPU | CPU per run | max CPU of a job "
+              "| peak RSS |", "|---|---|---|---|---|---|---|---|"]
     for kind in ("tack", "steady"):
         rows = job_rows(results_dir(args.configfile), kind)
         if rows:
-            wall_s, cpu, rss = zip(*rows)
-            lines.append(f"| {kind} | {len(rows)} | {sum(wall_s):.0f} s | {sum(cpu):.0f} s | "
-                         f"{sum(cpu) / len(rows):.1f} s | {max(cpu):.0f} s | {max(rss):.0f} MB |")
+            runs, wall_s, cpu, rss = zip(*rows)
+            lines.append(f"| {kind} | {sum(runs)} | {len(rows)} | {sum(wall_s):.0f} s | "
+                         f"{sum(cpu):.0f} s | {sum(cpu) / sum(runs):.1f} s | {max(cpu):.0f} s | "
+                         f"{max(rss):.0f} MB |")
     print("\n".join(lines))
     if args.write_docs:
         write_block(ROOT / "docs" / "performance.md", f"pipeline_{preset}", "\n".join(lines))
