@@ -6,6 +6,7 @@ disk never change the job counts. The end-to-end run is in test_workflow_e2e.py.
 import itertools
 import json
 import re
+import shlex
 import subprocess
 import sys
 from pathlib import Path
@@ -25,21 +26,29 @@ PAPER = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
 QUICK = yaml.safe_load((REPO / "config" / "quick.yaml").read_text())
 FIGURE_SPEC = yaml.safe_load((REPO / "config" / "figures.yaml").read_text())
 FIGURES = sorted(k for k in FIGURE_SPEC if re.fullmatch(r"fig\d\d", k))
+#: One job per tack run: a target's DAG holds its own runs only, not their bundle-mates.
+BUNDLE1 = ("bundle=1",)
 
 
-def snakemake(*args, tmp_path, check=True):
-    """Run snakemake in the repository with results under tmp_path; return the completed process."""
+def snakemake(*args, tmp_path, check=True, config=()):
+    """Run snakemake in the repository with results under tmp_path and the `config` KEY=VALUEs
+    (one --config: a second would replace the first); return the completed process."""
     cmd = [sys.executable, "-m", "snakemake", "--nolock", *args,
-           "--config", f"results_dir={tmp_path}/results"]
+           "--config", f"results_dir={tmp_path}/results", *config]
     proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600)
     if check and proc.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc
 
 
-def job_counts(*args, tmp_path):
-    """Jobs per rule of a dry-run (the 'Job stats' table)."""
-    out = snakemake("-n", *args, "--quiet", "rules", tmp_path=tmp_path)
+def is_tack(rule):
+    """A rule that makes tack runs: tack_run, or a bundle of runs (config `bundle`)."""
+    return rule == "tack_run" or re.fullmatch(r"tack_bundle_\d+", rule) is not None
+
+
+def job_counts(*args, tmp_path, config=()):
+    """Jobs per rule of a dry-run (the 'Job stats' table); bundles summed as 'tack_bundle'."""
+    out = snakemake("-n", *args, "--quiet", "rules", tmp_path=tmp_path, config=config)
     text = out.stdout + out.stderr
     table = text.split("Job stats:")[1]
     counts = {}
@@ -47,13 +56,14 @@ def job_counts(*args, tmp_path):
         parts = line.split()
         if len(parts) != 2 or not parts[1].isdigit():
             break
-        counts[parts[0]] = int(parts[1])
+        name = "tack_bundle" if re.fullmatch(r"tack_bundle_\d+", parts[0]) else parts[0]
+        counts[name] = counts.get(name, 0) + int(parts[1])
     return counts
 
 
-def dag_files(target, *args, tmp_path):
+def dag_files(target, *args, tmp_path, config=()):
     """Output files of every job that `target` needs (snakemake --summary)."""
-    out = snakemake(target, "--summary", *args, tmp_path=tmp_path)
+    out = snakemake(target, "--summary", *args, tmp_path=tmp_path, config=config)
     rows = [line.split("\t") for line in out.stdout.splitlines()[1:] if "\t" in line]
     return {(r[0], r[2]) for r in rows}
 
@@ -91,19 +101,24 @@ def files_by_rule(files, rule):
     return {key(parse_run(f)) for f, r in files if r == rule}
 
 
+def tack_runs(files):
+    return {key(parse_run(f)) for f, r in files if is_tack(r)}
+
+
 # ---------------------------------------------------------------- DAG shape
 
 
 @pytest.mark.slow
 def test_paper_sweep_is_540_runs_from_18_shapes(tmp_path):
-    counts = job_counts("sweep", tmp_path=tmp_path)
+    # bundle=1: the sweep's own runs (a bundle can also hold overshoot or slack runs)
+    counts = job_counts("sweep", tmp_path=tmp_path, config=BUNDLE1)
     assert counts["tack_run"] == 540
     assert counts["steady_run"] == 18
 
 
 @pytest.mark.slow
 def test_paper_sweep_parameters_are_the_papers(tmp_path):
-    files = dag_files("sweep", tmp_path=tmp_path)
+    files = dag_files("sweep", tmp_path=tmp_path, config=BUNDLE1)
     runs = [dict(k) for k in files_by_rule(files, "tack_run")]
     grid = {"R1": {0.01, 0.1, 1, 10, 100}, "R3": {10, 100}, "T0": {0.01, 0.1, 1},
             "A": {5, 10, 20}, "tack_time": {10, 80}, "xi": {-0.2, 0, 0.2},
@@ -118,9 +133,12 @@ def test_paper_sweep_parameters_are_the_papers(tmp_path):
 
 @pytest.mark.slow
 def test_paper_all_builds_each_run_once(tmp_path):
-    counts = job_counts("all", tmp_path=tmp_path)
+    files = dag_files("all", tmp_path=tmp_path)
+    tack = [f for f, r in files if is_tack(r)]
     # 540 sweep + 12 overshoot (fig. 14, sigma > 0) + 6 (fig. 15) + 8 slack (C = 1.9, 1.5)
-    assert counts["tack_run"] == 566
+    assert len(tack) == len(set(tack)) == 566
+    counts = job_counts("all", tmp_path=tmp_path)
+    assert counts["tack_bundle"] == 95 and "tack_run" not in counts
     # 44 (fig. 4) + 42 (fig. 5) steady runs, 3 in both
     assert counts["steady_run"] == 83
     assert counts["figure"] == len(FIGURES)
@@ -132,21 +150,79 @@ def test_paper_all_builds_each_run_once(tmp_path):
 @pytest.mark.slow
 def test_paper_figure_runs_are_preset_runs(tmp_path):
     """No figure of the paper preset needs a run outside the sweep, overshoot and slack sets."""
-    sets = files_by_rule(dag_files("sweep", tmp_path=tmp_path), "tack_run")
-    sets |= files_by_rule(dag_files("overshoot", tmp_path=tmp_path), "tack_run")
-    sets |= files_by_rule(dag_files("slack", tmp_path=tmp_path), "tack_run")
-    every = files_by_rule(dag_files("all", tmp_path=tmp_path), "tack_run")
+    sets = tack_runs(dag_files("sweep", tmp_path=tmp_path))
+    sets |= tack_runs(dag_files("overshoot", tmp_path=tmp_path))
+    sets |= tack_runs(dag_files("slack", tmp_path=tmp_path))
+    every = tack_runs(dag_files("all", tmp_path=tmp_path))
     assert every == sets
 
 
 @pytest.mark.slow
 def test_overshoot_and_slack_sets(tmp_path):
-    over = [dict(k) for k in files_by_rule(dag_files("overshoot", tmp_path=tmp_path), "tack_run")]
+    over = [dict(k) for k in files_by_rule(dag_files("overshoot", tmp_path=tmp_path,
+                                                     config=BUNDLE1), "tack_run")]
     assert len(over) == 16 + 8
     assert {r["sigma"] for r in over} == {0.0, 0.2, 0.4, 0.6}
-    slack = [dict(k) for k in files_by_rule(dag_files("slack", tmp_path=tmp_path), "tack_run")]
+    slack = [dict(k) for k in files_by_rule(dag_files("slack", tmp_path=tmp_path, config=BUNDLE1),
+                                            "tack_run")]
     assert len(slack) == 12
     assert {r["chord"] for r in slack} == {2.0, 1.9, 1.5}
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from([0.1, 1, 10, 100]), st.sampled_from([10, 100]),
+                          st.sampled_from([0.01, 0.1]), st.sampled_from([5, 20])),
+                min_size=1, max_size=60, unique=True), st.integers(1, 12))
+def test_bundles_cover_each_run_once_per_initial_shape(params, size):
+    runs = [{"R1": float(r1), "R3": float(r3), "T0": float(t0), "A": float(a), "tack_time": 10.0,
+             "xi": 0.0, "sigma": 0.0, "chord": 2.0} for r1, r3, t0, a in params]
+    bundles = rs.bundles(runs, size, 0.1)
+    assert sorted(map(key, (r for b in bundles.values() for r in b))) == sorted(map(key, runs))
+    by_shape = {}
+    for name, members in bundles.items():
+        shapes = {(r["R3"], r["T0"], r["A"]) for r in members}
+        assert len(shapes) == 1 and 1 <= len(members) <= size
+        assert name.endswith(f"_{len(members)}runs")
+        by_shape.setdefault(shapes.pop(), []).append(len(members))
+    for sizes in by_shape.values():      # as few parts as it takes, of near-equal size
+        assert max(sizes) - min(sizes) <= 1 and len(sizes) == -(-sum(sizes) // size)
+
+
+@pytest.mark.slow
+def test_paper_bundles_hold_the_set_runs(tmp_path):
+    """Default preset: every set run in exactly one bundle of at most 6 runs of one initial
+    shape, whose steady shape is the bundle's one input; bundle 1 has no bundle rules."""
+    files = dag_files("all", tmp_path=tmp_path)
+    bundles = {}
+    for f, r in files:
+        if is_tack(r):
+            assert r != "tack_run"           # every figure run is a set run
+            bundles.setdefault(r, []).append(parse_run(f))
+    assert len(bundles) == 95 and sum(map(len, bundles.values())) == 566
+    for members in bundles.values():
+        assert 2 <= len(members) <= 6 and len({(r["R3"], r["T0"], r["A"]) for r in members}) == 1
+    lines = {}
+    for cmd, line in run_commands(snakemake("all", "-n", "-p", tmp_path=tmp_path).stdout).values():
+        if " -m solver batch " in line:
+            lines.setdefault(line, set()).add(cmd[cmd.index("--initial") + 1])
+    assert len(lines) == 95 and all(len(initial) == 1 for initial in lines.values())
+    assert not any(is_tack(r) and r != "tack_run"
+                   for r in job_counts("all", tmp_path=tmp_path, config=BUNDLE1))
+
+
+@pytest.mark.slow
+def test_figure_only_runs_use_tack_run(tmp_path):
+    """Quick preset: its 4 set runs share one shape, one bundle; the figure runs outside the
+    sets are tack_run jobs."""
+    sets = {key(r) for grids in (QUICK["sweeps"], QUICK["overshoot"], QUICK["slack"])
+            for g in grids for r in rs.tack_grid({k: v for k, v in g.items() if k != "name"})}
+    files = dag_files("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
+    bundled = {key(parse_run(f)) for f, r in files if is_tack(r) and r != "tack_run"}
+    assert bundled == sets and len(sets) == 4
+    alone = files_by_rule(files, "tack_run")
+    assert alone and not alone & sets
+    counts = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
+    assert counts["tack_bundle"] == 1 and counts["tack_run"] == len(alone)
 
 
 @pytest.fixture(scope="module")
@@ -155,7 +231,7 @@ def paper_sets(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("sets")
     tack, steady = set(), set()
     for target in ("sweep", "overshoot", "slack", "steady"):
-        files = dag_files(target, tmp_path=tmp)
+        files = dag_files(target, tmp_path=tmp, config=BUNDLE1)
         tack |= files_by_rule(files, "tack_run")
         steady |= files_by_rule(files, "steady_run")
     return tack, steady
@@ -164,7 +240,7 @@ def paper_sets(tmp_path_factory):
 @pytest.mark.slow
 @pytest.mark.parametrize("fig", FIGURES)
 def test_figure_target_depends_on_its_runs(fig, tmp_path, paper_sets):
-    files = dag_files(fig, tmp_path=tmp_path)
+    files = dag_files(fig, tmp_path=tmp_path, config=BUNDLE1)   # a figure's own runs
     tack, steady = expected_runs(FIGURE_SPEC[fig])
     tables = set(FIGURE_SPEC[fig].get("tables") or [])
     if tables & {"runs", "table1"}:          # runs.csv: every tack run of the preset's sets
@@ -182,15 +258,17 @@ def test_figure_target_depends_on_its_runs(fig, tmp_path, paper_sets):
 
 @pytest.mark.slow
 def test_quick_preset_same_dag_shape(tmp_path):
+    def shape(counts):      # the paper's figure runs are all bundled, the quick preset's not
+        return {"tack" if is_tack(r) or r == "tack_bundle" else r for r in counts}
     paper = job_counts("all", tmp_path=tmp_path)
     quick = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
-    assert set(quick) == set(paper)
+    assert shape(quick) == shape(paper)
     assert quick["figure"] == paper["figure"]
-    assert quick["tack_run"] <= 60 and quick["steady_run"] <= 25
     files = dag_files("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
+    assert len(tack_runs(files)) <= 60 and quick["steady_run"] <= 25
     for fig in FIGURES:
         tack, steady = expected_runs(FIGURE_SPEC[fig], limit=1)
-        assert tack <= files_by_rule(files, "tack_run")
+        assert tack <= tack_runs(files)
         assert steady <= files_by_rule(files, "steady_run")
 
 
@@ -205,7 +283,7 @@ def test_every_target_dry_runs(target, tmp_path):
 def test_slurm_profile_dry_runs(tmp_path):
     out = snakemake("-n", "--profile", "workflow/profiles/slurm", "sweep",
                     "--configfile", "config/quick.yaml", tmp_path=tmp_path)
-    assert "tack_run" in out.stdout + out.stderr
+    assert "tack_bundle_0" in out.stdout + out.stderr
 
 
 RULE_SITES = """
@@ -234,9 +312,10 @@ def test_only_solver_runs_are_cluster_jobs(tmp_path):
     assert proc.returncode == 0, proc.stderr[-3000:]
     local = json.loads(proc.stdout.splitlines()[-1])
     assert {"runs_table", "steady_table", "figure", "movie", "all"} <= set(local)
-    assert {rule for rule, is_local in local.items() if not is_local} == {"steady_run", "tack_run",
-                                                                          "flipmap_point",
-                                                                          "flipmap_tf_check"}
+    cluster = {rule for rule, is_local in local.items() if not is_local}
+    bundles = {rule for rule in cluster if is_tack(rule) and rule != "tack_run"}
+    assert len(bundles) == 95
+    assert cluster - bundles == {"steady_run", "tack_run", "flipmap_point", "flipmap_tf_check"}
 
 
 @pytest.mark.slow
@@ -395,7 +474,8 @@ def test_user_sweep_by_config_alone(tmp_path):
     mine = {"name": "mine", "R1": [0.5], "R3": [30], "T0": [0.2], "A": [7.5],
             "tack_time": [20], "xi": [0.1, -0.1], "sigma": [0.3]}
     cfg = {"sweeps": PAPER["sweeps"] + [mine]}
-    counts = job_counts("sweep", "--configfile", _write_config(tmp_path, cfg), tmp_path=tmp_path)
+    counts = job_counts("sweep", "--configfile", _write_config(tmp_path, cfg), tmp_path=tmp_path,
+                        config=BUNDLE1)
     assert counts["tack_run"] == 542 and counts["steady_run"] == 19
 
 
@@ -543,23 +623,45 @@ def test_figure_schema_run_keys_are_runspecs():
     assert set(steady["required"]) == set(rs.STEADY_KEYS) | {"kind"}
 
 
+def run_commands(out):
+    """{output path: (argv of its solver run, its job's shell line)} of a dry-run's -p output:
+    tack_run and steady_run lines, and each command of a `solver batch` line."""
+    runs = {}
+    for line in out.splitlines():
+        if "python3 -m solver " not in line:
+            continue
+        argv = shlex.split(line.split("python3 -m solver ", 1)[1].split(" > ")[0])
+        for cmd in (map(shlex.split, argv[1:]) if argv[0] == "batch" else [argv]):
+            runs[cmd[cmd.index("-o") + 1]] = (cmd, line)
+    return runs
+
+
 @pytest.mark.slow
 def test_run_commands_follow_the_cli_contract(tmp_path):
-    """Shell commands of the run jobs: resolution flags, --bump only at A = 0, thread counts."""
-    out = snakemake("fig04", "fig07", "-n", "-p", tmp_path=tmp_path).stdout
-    steady = [line for line in out.splitlines() if "-m solver steady" in line]
-    tack = [line for line in out.splitlines() if "-m solver tack" in line]
+    """Shell commands of the run jobs: resolution flags, --bump only at A = 0, thread counts;
+    a bundle's runs get exactly the commands tack_run gives them."""
+    out = snakemake("fig04", "fig07", "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout
+    runs = run_commands(out)
+    steady = [cmd for cmd, _ in runs.values() if cmd[0] == "steady"]
+    tack = [cmd for cmd, _ in runs.values() if cmd[0] == "tack"]
     # fig. 7 needs 4 initial shapes; (R3, T0, A) = (10, 1, 5) is also a fig. 4 run: built once
     assert len(steady) == 44 + 3 and len(tack) == 5
-    for line in steady + tack:
+    num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
+    for cmd, line in runs.values():
         assert "NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1" in line
-        num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
         assert (f"--m {num['m']} --delta {num['delta']:g} --save-dt {num['save_dt']:g} "
                 f"--shedding {num['shedding']} --rtol {num['rtol']:g} --atol {num['atol']:g} "
-                f"--dt-max {num['dt_max']:g} --dt-min {num['dt_min']:g}") in line
-        assert "--fixed-step" not in line and "--dt " not in line
-    assert all(("--bump 0.001" in line) == ("--A 0 " in line) for line in steady)
-    assert sum("--bump" in line for line in steady) == 11
-    for line in tack:
-        assert re.search(r"--initial \S+/steady/R1=0\.1_R3=\S+\.h5 ", line)
-        assert "--ti 5 --tf 500" in line and "--sigma 0 --chord 2" in line
+                f"--dt-max {num['dt_max']:g} --dt-min {num['dt_min']:g}") in shlex.join(cmd)
+        assert "--fixed-step" not in cmd and "--dt" not in cmd
+    assert all(("--bump" in cmd) == (cmd[cmd.index("--A") + 1] == "0") for cmd in steady)
+    assert sum("--bump" in cmd for cmd in steady) == 11
+    for cmd in tack:
+        assert re.fullmatch(r"\S+/steady/R1=0\.1_R3=\S+\.h5", cmd[cmd.index("--initial") + 1])
+        assert "--ti 5 --tf 500" in shlex.join(cmd) and "--sigma 0 --chord 2" in shlex.join(cmd)
+
+    bundled = run_commands(snakemake("fig07", "-n", "-p", tmp_path=tmp_path).stdout)
+    batch = {o: cmd for o, (cmd, line) in bundled.items() if " -m solver batch " in line}
+    assert len(batch) > 5 and all(cmd[0] == "tack" for cmd in batch.values())
+    assert {o for o, (cmd, _) in runs.items() if cmd[0] == "tack"} <= set(batch)
+    alone = run_commands(snakemake(*batch, "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout)
+    assert {o: cmd for o, (cmd, line) in alone.items() if " -m solver tack " in line} == batch

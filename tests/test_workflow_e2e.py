@@ -11,9 +11,9 @@ REPO = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 
-def snakemake(*args, results):
+def snakemake(*args, results, config=()):
     cmd = [sys.executable, "-m", "snakemake", "--nolock", *args,
-           "--configfile", "tests/data/tiny.yaml", "--config", f"results_dir={results}"]
+           "--configfile", "tests/data/tiny.yaml", "--config", f"results_dir={results}", *config]
     proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, f"{' '.join(cmd)}\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}"
     return proc.stdout + proc.stderr
@@ -36,11 +36,20 @@ def test_tiny_preset_end_to_end(tmp_path):
     assert len(steady) == 1 and steady.loc[0, "sets"] == "steady:tiny;initial"
     assert steady["lift"].notna().all()
 
-    # every run job left a log and a benchmark, and a rerun has nothing to do
-    logs = list((res / "logs" / "runs").rglob("*.log"))
+    # every run job left a log and a benchmark: the steady shape, and the 4 tack runs in two
+    # bundles (bundle: 3) whose logs report each run; a rerun has nothing to do, also with
+    # other bundles (the runs' paths, commands and input are the same)
+    logs = sorted((res / "logs" / "runs").rglob("*.log"))
     bench = list((res / "benchmarks" / "runs").rglob("*.tsv"))
-    assert len(logs) == 5 and len(bench) == 5
+    assert len(logs) == 3 and len(bench) == 3
+    bundles = [f for f in logs if f.parent.name == "bundles"]
+    assert [f.name for f in bundles] == [f"R3=10_T0=0.1_A=5_part{j}of2_2runs.log" for j in (1, 2)]
+    for f in bundles:
+        status = [line for line in f.read_text().splitlines() if line.startswith("batch run")]
+        assert len(status) == 2 and all(line.endswith("exit status 0") for line in status)
+    assert len(list((res / "runs").rglob("tack/*.h5"))) == 4
     assert "Nothing to be done" in snakemake("-n", *targets, results=res)
+    assert "Nothing to be done" in snakemake("-n", *targets, results=res, config=["bundle=4"])
     assert (res / "figures" / "fig07.png").stat().st_size > 0
     assert (res / "figures" / "fig07.pdf").stat().st_size > 0
 

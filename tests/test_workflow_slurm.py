@@ -50,7 +50,8 @@ FAKES = {
 }
 
 
-def test_slurm_profile_submits_one_job_per_run(tmp_path):
+@pytest.mark.parametrize("bundle", [1, 3])
+def test_slurm_profile_submits_the_run_jobs(tmp_path, bundle):
     bin_dir, state, res = tmp_path / "bin", tmp_path / "state", tmp_path / "results"
     bin_dir.mkdir()
     state.mkdir()
@@ -60,19 +61,27 @@ def test_slurm_profile_submits_one_job_per_run(tmp_path):
     env = dict(os.environ, PATH=f"{bin_dir}{os.pathsep}{os.environ['PATH']}",
                FAKE_SLURM_STATE=str(state))
     cmd = [sys.executable, "-m", "snakemake", "--nolock", "--profile", "workflow/profiles/slurm",
-           "--configfile", "tests/data/tiny.yaml", "--config", f"results_dir={res}",
+           "--configfile", "tests/data/tiny.yaml", "--config", f"results_dir={res}", f"bundle={bundle}",
            "--slurm-no-account", "--slurm-init-seconds-before-status-checks", "1", "sweep"]
     proc = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-4000:]
 
     submissions = (state / "submissions.log").read_text().splitlines()
-    assert len(submissions) == 3                       # 1 steady shape + 2 sweep runs
     steady = [s for s in submissions if "rule_steady_run" in s]
-    tack = [s for s in submissions if "rule_tack_run" in s]
-    assert len(steady) == 1 and len(tack) == 2
+    assert len(steady) == 1
     # per-rule resources of the profile reach sbatch
     assert all("-t 30 " in s and "--mem 1000 " in s and "--cpus-per-task=1" in s for s in steady)
-    assert all("-t 120 " in s and "--mem 1000 " in s for s in tack)
+    if bundle == 1:                                    # 1 steady shape + 2 sweep runs
+        tack = [s for s in submissions if "rule_tack_run" in s]
+        assert len(submissions) == 3 and len(tack) == 2
+        assert all("-t 120 " in s and "--mem 1000 " in s for s in tack)
+    else:                                              # the 2 sweep runs are one bundle
+        tack = [s for s in submissions if "rule_tack_bundle_" in s]
+        assert len(submissions) == 2 and len(tack) == 1
+        # a bundle's resources come from the config's resources.tack (the paper preset's:
+        # tiny.yaml has none), runtime x its runs
+        assert all("-t 240 " in s and "--mem 1000 " in s and "--cpus-per-task=1" in s
+                   for s in tack)
     assert all(line.endswith("|COMPLETED") for f in state.glob("*.job")
                for line in f.read_text().splitlines())
     assert len(list((res / "runs").rglob("tack/*.h5"))) == 2
