@@ -67,7 +67,7 @@ def test_readme_snakemake_targets_exist():
     for rules_named in re.findall(r"--forcerun ([\w ]+)`", README):
         targets |= set(rules_named.split())
     targets |= set(re.findall(r"\| `(\w+)`", README.split("## Targets and outputs")[1].split("##")[0]))
-    assert {"all", "sweep", "tack_run", "steady_run"} <= targets
+    assert {"all", "sweep", "steady_run"} <= targets
     assert targets - rules == set()
     for argv in _commands("snakemake"):
         for flag in ("--configfile", "--profile"):

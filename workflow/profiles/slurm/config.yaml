@@ -1,7 +1,7 @@
 # SLURM profile (official snakemake-executor-plugin-slurm):
 #   snakemake all --profile workflow/profiles/slurm [--configfile config/quick.yaml]
-# Run it on the login node (inside tmux/screen): Snakemake submits one job per run with
-# sbatch and polls them. Put your partition/account in default-resources below (a
+# Run it on the login node (inside tmux/screen): Snakemake submits one job per run, or per
+# bundle of set runs (config `bundle`), with sbatch and polls them. Put your partition/account in default-resources below (a
 # --default-resources on the command line would replace this whole list).
 executor: slurm
 jobs: 200                 # jobs queued at once
@@ -22,7 +22,8 @@ default-resources:
 # the paper check are localrules and run on the submitting host. A paper-resolution
 # tack run is single-threaded and needs about 220 MB (measured max_rss, results/benchmarks);
 # runtime is its wall-time limit in minutes, generous against the measured 10 s - 2 min per
-# run (docs/performance.md).
+# run (docs/performance.md). The bundle rules (tack_bundle_<i>, generated, so not nameable
+# here) take the config's resources.tack instead, runtime times their number of runs.
 set-threads:
   steady_run: 1
   tack_run: 1
