@@ -92,7 +92,7 @@ flipmap:
     scale: linear
     scan: 7               # 1, 5, ..., 25: four bisections reach 0.25 deg
     tol: 0.25
-    t_f: 250              # classifies as t_f = 500 does on the sample of docs/diagnostics.md
+    t_f: 500              # t_f = 250 classified 4 of 12 bracket ends otherwise (docs/diagnostics.md)
     plot: {x: T0, panels: R3}
     R1: [0.1, 10]
     R3: [10, 100]
