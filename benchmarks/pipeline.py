@@ -7,7 +7,9 @@ Runs `python3 -m snakemake -j J TARGET [--configfile ...]` (skipped with --no-ru
 sums the `benchmark:` files of the steady and tack jobs under the preset's results_dir: one
 per run, or one per bundle of tack runs (`tack/bundles/<name>_<n>runs.tsv`, config `bundle`).
 Prints the machine and a markdown table; --write-docs puts it in docs/performance.md as the
-block `pipeline_<preset>`. Time it from an empty results_dir to measure a full build.
+block `pipeline_<preset>` (`pipeline_<preset>_<target>` for another target). Boundary points
+of a flip map are counted as jobs of kind `flipmap`. Time it from an empty results_dir to
+measure a full build.
 """
 import argparse
 import csv
@@ -43,9 +45,12 @@ BUNDLE_RUNS = re.compile(r"_(\d+)runs\.tsv$")
 
 
 def job_rows(res, kind):
-    """(runs, wall s, cpu s, max RSS MB) of every job of `kind` ('steady' or 'tack')."""
+    """(runs, wall s, cpu s, max RSS MB) of every job of `kind` ('steady', 'tack', or
+    'flipmap': one boundary point, counted as one run)."""
     rows = []
-    for f in sorted((res / "benchmarks" / "runs").glob(f"*/{kind}/**/*.tsv")):
+    files = ((res / "benchmarks" / "flipmap").glob("*/*.tsv") if kind == "flipmap" else
+             (res / "benchmarks" / "runs").glob(f"*/{kind}/**/*.tsv"))
+    for f in sorted(files):
         bundle = BUNDLE_RUNS.search(f.name) if f.parent.name == "bundles" else None
         with open(f, newline="") as fh:
             for r in csv.DictReader(fh, delimiter="\t"):
@@ -76,7 +81,7 @@ def main():
         lines += [f"Wall time of `{' '.join(['snakemake'] + cmd[3:])}`: {wall:.0f} s.", ""]
     lines += ["| kind | runs | jobs | sum of wall | sum of CPU | CPU per run | max CPU of a job "
               "| peak RSS |", "|---|---|---|---|---|---|---|---|"]
-    for kind in ("tack", "steady"):
+    for kind in ("tack", "steady", "flipmap"):
         rows = job_rows(results_dir(args.configfile), kind)
         if rows:
             runs, wall_s, cpu, rss = zip(*rows)
@@ -85,7 +90,8 @@ def main():
                          f"{max(rss):.0f} MB |")
     print("\n".join(lines))
     if args.write_docs:
-        write_block(ROOT / "docs" / "performance.md", f"pipeline_{preset}", "\n".join(lines))
+        name = f"pipeline_{preset}" + ("" if args.target == "all" else f"_{args.target}")
+        write_block(ROOT / "docs" / "performance.md", name, "\n".join(lines))
 
 
 if __name__ == "__main__":
