@@ -8,21 +8,14 @@ from dataclasses import replace
 import numpy as np
 
 from _machine import print_machine
-from solver import chebyshev as ch
+from solver.api import WAGNER_PHI as WAGNER
+from solver.api import simulate_impulsive_plate
 from solver.numerics import Numerics
-from solver.runner import run, stack
-from solver.simulation import Simulation
-
-WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
 
 
 def phi(num, A_deg=2.0, t_end=20.0):
-    A = np.deg2rad(A_deg)
-    Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * A)
-    sim = Simulation(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
-    frames, _, _ = run(sim, t_end, num.save_dt, progress=False)
-    S = stack(frames)
-    return S["t"], S["lift"] / (2 * np.pi * np.sin(A))
+    t, p, _, _ = simulate_impulsive_plate(A_deg, t_end, num)
+    return t, p
 
 
 def main():

@@ -28,7 +28,6 @@ import argparse
 import os
 import sys
 import time
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -37,14 +36,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import print_machine  # noqa: E402
 from marginal_dt import flip_time  # noqa: E402
 
-from solver import chebyshev as ch  # noqa: E402
 from solver import diagnostics as dg  # noqa: E402
-from solver.api import simulate_steady, simulate_tack  # noqa: E402
+from solver.api import WAGNER_PHI, simulate_impulsive_plate, simulate_steady, simulate_tack  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
-from solver.runner import run, stack  # noqa: E402
-from solver.simulation import Simulation  # noqa: E402
 
-WAGNER = {2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
+WAGNER = {t: v for t, v in WAGNER_PHI.items() if t >= 2.0}   # the criterion is for t >= 2
 TACKS = {
     "b": dict(R3=10.0, T0=0.1, A=5.0, R1=1.0, tack_time=10.0, xi=0.0, tf=500.0),
     "c": dict(R3=10.0, T0=1.0, A=10.0, R1=1.0, tack_time=10.0, xi=0.0, tf=60.0),
@@ -74,15 +70,10 @@ def reference_numerics(dt):
 
 
 def wagner(num, A_deg=2.0, t_end=20.0):
-    A = np.deg2rad(A_deg)
-    Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * A)
-    sim = Simulation(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
     t0 = time.perf_counter()
-    frames, status, _ = run(sim, t_end, num.save_dt, progress=False)
+    t, phi, sim, status = simulate_impulsive_plate(A_deg, t_end, num)
     wall = time.perf_counter() - t0
-    S = stack(frames)
-    phi = S["lift"] / (2 * np.pi * np.sin(A))
-    err = max(abs(np.interp(t, S["t"], phi) / WAGNER[t] - 1) for t in WAGNER)
+    err = max(abs(np.interp(tt, t, phi) / WAGNER[tt] - 1) for tt in WAGNER)
     return dict(wall=wall, err=err, steps=sim.n_steps, status=status)
 
 

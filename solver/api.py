@@ -122,6 +122,27 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
     return Result(attrs=attrs, alpha=a, series=_series(frames), wake=wake)
 
 
+#: Wagner's function Phi(t) (t in half-chords), from Theodorsen's function: the lift of a
+#: flat plate started impulsively from rest, over its steady value 2 pi sin A.
+WAGNER_PHI = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
+
+
+def simulate_impulsive_plate(A=2.0, t_end=20.0, numerics=None):
+    """Wagner's problem: a rigid flat plate at angle of attack A (degrees), at rest in the
+    stream from t = 0 (its shape prescribed, the membrane equations unused).
+
+    Returns (t, phi, sim, status): phi = lift / (2 pi sin A) at the saved times, to compare
+    with WAGNER_PHI (docs/validation.md), and the Simulation it ran.
+    """
+    num = (numerics or Numerics()).validate()
+    Ar = np.deg2rad(A)
+    Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * Ar)
+    sim = Simulation(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
+    frames, status, _ = run(sim, t_end, num.save_dt, progress=False)
+    S = stack(frames)
+    return S["t"], S["lift"] / (2 * np.pi * np.sin(Ar)), sim, status
+
+
 def initial_state(steady):
     """Shape of the last row of a steady result (the tack's initial condition)."""
     return steady.series["x"][-1] + 1j * steady.series["y"][-1]

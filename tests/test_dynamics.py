@@ -4,26 +4,20 @@ import pytest
 
 from solver import chebyshev as ch
 from solver import diagnostics as dg
-from solver.api import simulate_steady, simulate_tack
+from solver.api import WAGNER_PHI, simulate_impulsive_plate, simulate_steady, simulate_tack
 from solver.kinematics import Ramp
 from solver.numerics import Numerics
 from solver.runner import run, stack
 from solver.simulation import Simulation
 from solver.steady import steady_solve
 
-# Wagner's function (t in half-chords), exact values from Theodorsen's function
-WAGNER = {1.0: 0.6006, 2.0: 0.6693, 5.0: 0.7882, 10.0: 0.8750, 20.0: 0.9366}
+WAGNER = WAGNER_PHI
 
 
 def wagner_lift(numerics, A_deg=2.0, t_end=20.0):
-    m = numerics.m
-    A = np.deg2rad(A_deg)
-    Zp = -1.0 + (ch.nodes(m) + 1.0) * np.exp(-1j * A)
-    sim = Simulation(0.0, 1.0, 1.0, None, numerics, Zp.copy(), shape=lambda t: Zp)
-    frames, status, _ = run(sim, t_end, numerics.save_dt, progress=False)
+    t, phi, sim, status = simulate_impulsive_plate(A_deg, t_end, numerics)
     assert status == "completed"
-    S = stack(frames)
-    return S["t"], S["lift"] / (2 * np.pi * np.sin(A)), sim
+    return t, phi, sim
 
 
 def test_wagner_impulsive_start_default_resolution():
