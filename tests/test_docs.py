@@ -106,10 +106,11 @@ def test_generated_doc_blocks_have_a_writer():
         text = doc.read_text()
         names = re.findall(r"^<!-- BEGIN (\w+) -->$", text, re.M)
         assert names == re.findall(r"^<!-- END (\w+) -->$", text, re.M), doc.name
-        for name in names:  # block bench_step: bench_step.py; pipeline_quick: pipeline.py
-            script = ROOT / "benchmarks" / f"{name}.py"
-            if not script.exists():
-                script = ROOT / "benchmarks" / f"{name.rsplit('_', 1)[0]}.py"
+        for name in names:  # bench_step: bench_step.py; pipeline_quick_flipmap: pipeline.py
+            parts = name.split("_")
+            scripts = [ROOT / "benchmarks" / f"{'_'.join(parts[:k])}.py" for k in range(len(parts), 0, -1)]
+            script = next((s for s in scripts if s.exists()), None)
+            assert script is not None, f"{doc.name}: no benchmark script writes block {name}"
             assert "write_block(" in script.read_text(), name
 
 
