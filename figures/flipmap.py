@@ -5,8 +5,8 @@ combination of the other fixed parameters. Every transition of results/tables/fl
 is drawn at its bracket's midpoint with the bracket as error bar: filled circles
 not_flipped -> flipped, open squares flipped -> not_flipped, crosses for a bracket with an
 oscillating, indeterminate or failed end. The line joins, per curve, the lowest
-transition out of not_flipped (the onset of flipping, directly or through a band of
-indeterminate or oscillating runs). A point without transition
+transition into flipped (the onset of flipping, directly or after a band of oscillating or
+indeterminate runs, whose crosses lie below it). A point without transition
 gets a triangle at the end of the range: pointing down when it flips everywhere (the
 boundary lies below), up when it never flips. For a map of A against T0 with panels in
 R3, the paper's Table I cells are squares behind the curves, coloured by its % flipped
@@ -24,7 +24,7 @@ from ._common import PARAM_LABELS, read_table
 CURVE_COLORS = (style.BLUE_DARK, style.ORANGE, style.GREEN, style.MAGENTA, style.PURPLE,
                 style.CYAN, style.GOLD, style.RED)
 CURVE_STYLES = ("-", "--", ":", "-.")
-NOT_FLIPPED = "not_flipped"
+FLIPPED = "flipped"
 ONSET = "not_flipped->flipped"
 RELEASE = "flipped->not_flipped"
 
@@ -89,7 +89,7 @@ def make(fmap, transitions_csv, trials_csv, reference, output):
                                   ("s", "white") if r.direction == RELEASE else ("x", color))
                     ax.errorbar(xv, r.mid, yerr=[[r.mid - r.lo], [r.hi - r.mid]], fmt=mark,
                                 color=color, mfc=face, ms=4, capsize=2, lw=0.8, zorder=3)
-                first = gp[gp["class_lo"] == NOT_FLIPPED]
+                first = gp[gp["class_hi"] == FLIPPED]
                 if len(first):
                     onset.append((xv, float(first["mid"].min())))
             if onset:
