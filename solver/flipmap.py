@@ -29,7 +29,6 @@ from .diagnostics import FLIPPED, INDETERMINATE, NOT_FLIPPED, summarize
 OSCILLATING = "oscillating"
 FAILED = "failed"
 CLASSES = (NOT_FLIPPED, FLIPPED, OSCILLATING, INDETERMINATE, FAILED)
-VARY = ("A", "T0", "tack_time", "R1")
 SCALES = ("linear", "log")
 MIN_SCAN = 6
 #: Trial values are rounded to this many significant digits, so that run names stay short

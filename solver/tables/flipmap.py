@@ -11,8 +11,9 @@ import pandas as pd
 
 from ..files import atomic_path
 from ..flipmap import FAILED, class_at, trial_class
+from .runs import TACK_PARAMS
 
-PARAMS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
+PARAMS = TACK_PARAMS[:8]    # a tack's own parameters (R1 ... chord)
 TRANSITION_COLUMNS = (("map", "point", "vary") + PARAMS
                       + ("lo", "hi", "mid", "width", "tol", "within_tol", "reason", "direction",
                          "class_lo", "class_hi", "with_indeterminate", "with_oscillating",

@@ -9,8 +9,6 @@ map's t_f; its steady shape is the preset's (runspec.initial_of).
 from . import runspec as rs
 
 NAME_KEYS = {"tack_time": "tack"}
-#: Keys of a map entry that are not tack parameters.
-MAP_KEYS = ("name", "vary", "range", "scale", "scan", "tol", "t_f", "max_trials", "plot")
 
 
 def point_name(point, vary):

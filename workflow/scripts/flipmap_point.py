@@ -3,13 +3,9 @@
 Output: one JSON file with the point, its trials and its transitions. The trials are
 ordinary result files in the run folders of the map (reused when they exist).
 """
-import os
+from _log import logged, solver_threads
 
-from _log import logged
-
-threads = str(snakemake.threads)
-for var in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-    os.environ[var] = threads
+solver_threads(snakemake.threads)
 
 with logged(snakemake.log[0]):
     import json

@@ -1,12 +1,9 @@
 """Snakemake script: does the map's t_f classify as the preset's t_f does? The trials at the
 ends of the brackets (solver.tables.flipmap.boundary_sample) are rerun to the preset's t_f,
 as ordinary runs of the preset's run folder, and both classes are tabulated."""
-import os
+from _log import logged, solver_threads
 
-from _log import logged
-
-for var in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-    os.environ[var] = str(snakemake.threads)
+solver_threads(snakemake.threads)
 
 with logged(snakemake.log[0]):
     import pandas as pd
