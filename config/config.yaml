@@ -17,6 +17,7 @@ numerics:
   dt_max: 0.1    # largest adaptive step
   dt_min: 1.0e-6 # a run whose error control needs a smaller step ends failed
   delta: 0.2     # blob radius of the free sheet
+  delta0: 0.001  # blob radius floor of a shed element (segment shedding; docs/convergence.md)
   save_dt: 0.1   # saving interval
   shedding: segment  # newest shed vorticity: segment (behind the TE) or point (blob at the TE)
 

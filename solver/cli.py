@@ -124,6 +124,9 @@ def _add_numerics(p):
                    help=f"the constant time step of --fixed-step (e.g. {DEFAULTS.dt})")
     g.add_argument("--delta", type=_ranged("--delta", "delta"), default=DEFAULTS.delta,
                    help=f"blob radius of the free vortex sheet far from the trailing edge (default {DEFAULTS.delta})")
+    g.add_argument("--delta0", type=_ranged("--delta0", "delta0"), default=DEFAULTS.delta0,
+                   help="segment shedding: blob radius floor of every shed element, in half-chords "
+                        f"(default {DEFAULTS.delta0:g}; point shedding uses dt/2 instead)")
     g.add_argument("--save-dt", type=_ranged("--save-dt", "save_dt"),
                    default=DEFAULTS.save_dt,
                    help=f"interval between saved steps, a multiple of --dt (default {DEFAULTS.save_dt})")
@@ -221,7 +224,7 @@ def _numerics(args):
                              "--atol, --dt-max, --dt-min)")
         chosen = {k: v for k, v in adaptive.items() if v is not None}
     try:
-        return Numerics(m=args.m, delta=args.delta, save_dt=args.save_dt,
+        return Numerics(m=args.m, delta=args.delta, delta0=args.delta0, save_dt=args.save_dt,
                         shedding=args.shedding, **chosen).validate()
     except ValueError as exc:
         msg = str(exc).replace("_", "-").replace(" dt (", " --dt (")

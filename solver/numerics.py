@@ -17,7 +17,8 @@ class Numerics:
     dt: float = 0.01            # fixed step; first step of an adaptive run
     delta: float = 0.2          # blob radius of the free sheet (far from the TE)
     taper: float = 2.0          # blob radius tapers to delta0 within ~taper of the TE (0: none)
-    delta0_ratio: float = 0.5   # blob radius at the trailing edge, in units of dt (fixed)
+    delta0_ratio: float = 0.5   # point shedding: blob radius floor of a shed element, in units of its step
+    delta0: float = 0.001       # segment shedding: blob radius floor of a shed element (half-chords)
     save_dt: float = 0.1        # saving interval
     newton_tol: float = 1e-10   # relative step tolerance of the Newton solve
     newton_maxit: int = 12
@@ -47,10 +48,6 @@ class Numerics:
         if not math.isfinite(n) or abs(n - round(n)) > 1e-9 * n:   # a tiny dt overflows n
             raise ValueError(f"save_dt ({self.save_dt}) must be a multiple of dt ({self.dt})")
         return self
-
-    @property
-    def delta0(self):
-        return self.delta0_ratio * self.dt
 
 
 def numerics_attrs(num):

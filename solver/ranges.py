@@ -66,6 +66,7 @@ NUMERICS = {
     "m": Range(9, 257, integer=True),
     "dt": Range(0, 1, lo_open=True),
     "delta": Range(0, 5, lo_open=True),
+    "delta0": Range(0, 0.1),
     "save_dt": POSITIVE,
     "newton_tol": POSITIVE,
     "wake_eps": POSITIVE,

@@ -92,7 +92,7 @@ class Simulation:
         self.uw = np.zeros(cap, dtype=np.complex128)
         self.uw_prev = np.zeros(cap, dtype=np.complex128)
         self.d2w = np.zeros(cap)
-        self.r0w = np.full(cap, numerics.delta0)   # blob radius floor of each element
+        self.r0w = np.full(cap, self._delta0(numerics.dt))   # blob radius floor of each element
         self.nw = 0
         if wake is not None:
             zw, gw = wake
@@ -144,7 +144,7 @@ class Simulation:
         self._ensure_capacity()
         self.zw[self.nw] = z
         self.gw[self.nw] = -self.gamma_bound
-        self.r0w[self.nw] = self.num.delta0
+        self.r0w[self.nw] = self._delta0(self.num.dt)
         self.nw += 1
         self._velocities_of_wake()
         self.uw_prev[:self.nw] = self.uw[:self.nw]
@@ -187,9 +187,16 @@ class Simulation:
         blob_radii(self.zw, self.nw, zte, n.delta, n.taper, self.r0w, self.d2w)
 
     def _delta0(self, h):
-        """Blob radius floor of the element shed by a step h (fixed steps: of dt)."""
+        """Blob radius floor of the element shed by a step h.
+
+        Segment shedding: the fixed delta0, so the model does not depend on the step (the
+        marginal flip time moves by ~1 % between delta0 = 0.005 and 0, docs/convergence.md).
+        Point shedding: delta0_ratio times the step (fixed steps: dt), so that a blob at
+        the trailing edge overlaps its neighbours alike whatever the step."""
         n = self.num
-        return n.delta0 if n.fixed_step else n.delta0_ratio * h
+        if n.shedding == "segment":
+            return n.delta0
+        return n.delta0_ratio * (n.dt if n.fixed_step else h)
 
     def _free_sheet(self, h):
         n = self.num

@@ -24,8 +24,7 @@ def blob_radii(zw, nw, z_te, delta, taper, delta0, d2):
 
     The regularisation is tapered towards the trailing edge so that the body feels the
     newly shed vorticity almost as point vortices (docs/method.md, Wagner test). Its floor
-    delta0_k is per element: proportional to the step that shed it, so that neighbouring
-    elements near the trailing edge overlap alike whatever the step."""
+    delta0_k is per element, set when the element is shed (`Simulation._delta0`)."""
     for k in range(nw):
         d = abs(zw[k] - z_te)
         if taper > 0.0:

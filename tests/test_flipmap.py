@@ -201,7 +201,7 @@ def test_a_trial_is_the_run_the_cli_makes(tmp_path):
     from solver import io
     from solver.numerics import Numerics
 
-    num = dict(m=13, delta=0.2, save_dt=0.5, shedding="segment", fixed_step=True, dt=0.05)
+    num = dict(m=13, delta=0.2, delta0=0.001, save_dt=0.5, shedding="segment", fixed_step=True, dt=0.05)
     point = dict(R1=1.0, R3=10.0, T0=0.1, tack_time=2.0, xi=0.0, sigma=0.0, chord=2.0)
     steady_path = lambda A, R3, T0: str(tmp_path / f"steady_A{A:g}.h5")  # noqa: E731
     tack_path = lambda spec: str(tmp_path / f"tack_A{spec['A']:g}.h5")  # noqa: E731

@@ -22,7 +22,7 @@ SCHEMA = yaml.safe_load(SCHEMA_PATH.read_text())
 CONFIG = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
 
 #: Every number flag of the CLI and its key in the table.
-FLAGS = {"--m": "m", "--dt": "dt", "--delta": "delta", "--save-dt": "save_dt",
+FLAGS = {"--m": "m", "--dt": "dt", "--delta": "delta", "--delta0": "delta0", "--save-dt": "save_dt",
          "--checkpoint-every": "checkpoint_every", "--R1": "R1", "--R3": "R3", "--T0": "T0",
          "--A": "A", "--bump": "bump", "--tf": "t_f", "--tack-time": "tack_time",
          "--xi": "xi", "--sigma": "sigma", "--chord": "chord", "--ti": "t_i",

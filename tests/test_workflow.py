@@ -508,7 +508,11 @@ def test_shedding_model_names_its_own_run_folder():
     steady, tack = {"tf": None, "bump": 1e-3}, {"t_i": 5, "t_f": 500}
     point = rs.numerics_tag(n, steady, tack)
     assert rs.numerics_tag(dict(n, shedding="point"), steady, tack) == point
-    assert rs.numerics_tag(dict(n, shedding="segment"), steady, tack) == point + "_shedsegment"
+    segment = rs.numerics_tag(dict(n, shedding="segment", delta0=0.001), steady, tack)
+    assert segment == point + "_shedsegment_delta0=0.001"
+    # the segment model's blob floor is part of it; the point model does not use it
+    assert rs.numerics_tag(dict(n, shedding="segment", delta0=0.0), steady, tack) != segment
+    assert rs.numerics_tag(dict(n, shedding="point", delta0=0.0), steady, tack) == point
 
 
 def test_fixed_and_adaptive_steps_never_share_a_run_folder():
@@ -649,7 +653,8 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
     for cmd, line in runs.values():
         assert "NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1" in line
-        assert (f"--m {num['m']} --delta {num['delta']:g} --save-dt {num['save_dt']:g} "
+        assert (f"--m {num['m']} --delta {num['delta']:g} --delta0 {num['delta0']:g} "
+                f"--save-dt {num['save_dt']:g} "
                 f"--shedding {num['shedding']} --rtol {num['rtol']:g} --atol {num['atol']:g} "
                 f"--dt-max {num['dt_max']:g} --dt-min {num['dt_min']:g}") in shlex.join(cmd)
         assert "--fixed-step" not in cmd and "--dt" not in cmd

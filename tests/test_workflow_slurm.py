@@ -28,7 +28,14 @@ for i, a in enumerate(args):
         log = args[i + 1]
 if wrap is None:
     wrap = sys.stdin.read()
-jobid = str(1000 + len(list(state.glob("*.job"))))
+n = 1000
+while True:                       # a unique id even when two submissions run at once
+    try:
+        os.close(os.open(state / f"{n}.id", os.O_CREAT | os.O_EXCL))
+        break
+    except FileExistsError:
+        n += 1
+jobid = str(n)
 with open(state / "submissions.log", "a") as f:
     f.write(" ".join(args) + "\\n")
 log = (log or f"slurm-{jobid}.out").replace("%j", jobid)

@@ -46,7 +46,8 @@ def numerics_tag(numerics, steady, tack):
     return (f"m{int(numerics['m'])}_{steps}_delta{fmt(numerics['delta'])}"
             f"_save{fmt(numerics['save_dt'])}_steadytf{tf_steady}_bump{fmt(steady['bump'])}"
             f"_ti{fmt(tack['t_i'])}_tf{fmt(tack['t_f'])}"
-            + ("" if numerics.get("shedding", "point") == "point" else f"_shed{numerics['shedding']}"))
+            + ("" if numerics.get("shedding", "point") == "point"
+               else f"_shed{numerics['shedding']}_delta0={fmt(numerics['delta0'])}"))
 
 
 def steady_spec(spec, R1):

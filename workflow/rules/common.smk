@@ -216,7 +216,7 @@ def get_movie_input(wildcards):
 
 def numerics_args():
     n = config["numerics"]
-    args = [f"--m {int(n['m'])}", f"--delta {rs.fmt(n['delta'])}",
+    args = [f"--m {int(n['m'])}", f"--delta {rs.fmt(n['delta'])}", f"--delta0 {rs.fmt(n['delta0'])}",
             f"--save-dt {rs.fmt(n['save_dt'])}", f"--shedding {n['shedding']}"]
     if n["fixed_step"]:
         args += ["--fixed-step", f"--dt {rs.fmt(n['dt'])}"]

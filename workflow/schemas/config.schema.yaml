@@ -140,8 +140,9 @@ properties:
       dt_max: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1, description: largest adaptive step}
       dt_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: smallest adaptive step; a run that needs a smaller one ends failed}
       delta: {type: number, exclusiveMinimum: 0, maximum: 5, description: blob radius of the free sheet}
+      delta0: {type: number, minimum: 0, maximum: 0.1, default: 0.001, description: "segment shedding: blob radius floor of every shed element (half-chords); point shedding uses dt/2"}
       save_dt: {type: number, exclusiveMinimum: 0, description: saving interval (with fixed_step a multiple of dt)}
-      shedding: {type: string, enum: [point, segment], default: segment, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model> unless it is point"}
+      shedding: {type: string, enum: [point, segment], default: segment, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model>_delta0=<delta0> unless it is point"}
   steady:
     type: object
     additionalProperties: false
