@@ -235,13 +235,15 @@ class Simulation:
         return float(self.gw[:self.nw].sum())
 
     def _predict(self, h):
-        """Second-order extrapolation of zeta to t + h (Newton's initial guess)."""
+        """Second-order extrapolations of zeta and d_t zeta to t + h: Newton's initial guess
+        and the predictor of `_local_error` (first order on the first step)."""
         if self.h_prev is None:
-            return self.Z1 + h * self.V1
-        acc = (self.V1 - self.V2) / self.h_prev
-        return self.Z1 + h * self.V1 + 0.5 * h * h * acc
+            return self.Z1 + h * self.V1, self.V1
+        dV = self.V1 - self.V2
+        return (self.Z1 + h * self.V1 + 0.5 * h * h * (dV / self.h_prev),
+                self.V1 + (h / self.h_prev) * dV)
 
-    def _local_error(self, h, Zpred):
+    def _local_error(self, h, Zpred, Vpred):
         """Scaled estimate of the step's local error (1 = at tolerance), by Milne's device.
 
         Predictor: the second-order extrapolations of zeta (all nodes, so the prescribed
@@ -257,10 +259,6 @@ class Simulation:
         """
         w = self.work
         num = self.num
-        if self.h_prev is None:
-            Vpred = self.V1
-        else:
-            Vpred = self.V1 + (h / self.h_prev) * (self.V1 - self.V2)
         sz = num.atol + num.rtol * np.abs(w.Z)
         P = self._lowpass
         e = max(np.max(np.abs(P @ (w.Z - Zpred)) / sz), np.max(h * np.abs(P @ (w.Zt - Vpred)) / sz))
@@ -283,7 +281,7 @@ class Simulation:
         self._radii(zte)
         a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
         hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, self.Gam1, self.Gam2)
-        Zpred = self._predict(h)
+        Zpred, Vpred = self._predict(h)
         if self.shape is not None:
             Zp = np.asarray(self.shape(t1), dtype=np.complex128)
             wake_velocity_at(Zp, self.zw, self.gw, nw, self.d2w, work.W)
@@ -323,7 +321,7 @@ class Simulation:
         self.have_jac = True
         err = None
         if max_error is not None:
-            err = self._local_error(h, Zpred)
+            err = self._local_error(h, Zpred, Vpred)
             if not err <= max_error:
                 self.zw[:nw] = zw_save
                 self.n_rejected += 1
