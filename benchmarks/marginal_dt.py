@@ -35,11 +35,8 @@ def run(num, tf, **change):
 
 
 def flip_time(t, ym, after=15.0):
-    i = np.nonzero((ym[:-1] > 0) & (ym[1:] <= 0) & (t[:-1] > after))[0]
-    if i.size == 0:
-        return np.nan
-    k = i[0]
-    return t[k] + (t[k + 1] - t[k]) * ym[k] / (ym[k] - ym[k + 1])
+    """t_cross: the first downward zero of y_mid after t = 15 (the snap-through)."""
+    return dg.first_down_crossing(t, ym, after)
 
 
 def main():
@@ -60,7 +57,8 @@ def main():
     scale = np.max(np.abs(yr))
     print(f"Marginal snap-through {CASE}, {TACK}, t_f = {args.tf:g}; reference: dt = 0.0025; "
           f"shedding = {base.shedding}; other knobs at their defaults (m = {base.m}, dt = {base.dt}, "
-          f"delta0 = {base.delta0_ratio} dt)\n")
+          + (f"delta0 = {base.delta0_ratio} dt)\n" if base.shedding == "point"
+             else f"delta0 = {base.delta0:g})\n"))
     print("| run | wall s | t_cross | y_mid(t_f) | max diff t < 30 | max diff, whole history |")
     print("|---|---|---|---|---|---|")
     for name, (t, ym, wall) in runs.items():

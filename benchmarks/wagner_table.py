@@ -1,5 +1,7 @@
 """Wagner impulsive start: L(t)/(2 pi sin A) against the exact Phi(t) of Theodorsen's function,
-for several regularisations and time steps. Prints a markdown table (docs/validation.md).
+for several regularisations and time steps of the point-shedding model, then for segment
+shedding against m and dt and at the adaptive default. Prints two markdown tables
+(docs/validation.md).
 
     python benchmarks/wagner_table.py
 """
@@ -22,7 +24,7 @@ def main():
     print_machine()
     base = Numerics(save_dt=0.1, fixed_step=True, shedding="point")
     cases = [
-        ("default", base),
+        ("point, dt = 0.01", base),
         ("no taper (uniform delta = 0.2)", replace(base, taper=0.0, delta0_ratio=0.0)),
         ("delta0 = dt", replace(base, delta0_ratio=1.0)),
         ("delta0 = dt/5", replace(base, delta0_ratio=0.2)),
@@ -33,8 +35,19 @@ def main():
         ("m = 33", replace(base, m=33)),
         ("wake_eps = 0.025", replace(base, wake_eps=0.025)),
     ]
+    table("case", cases)
+    seg = Numerics(save_dt=0.1, fixed_step=True, shedding="segment")
+    segment = [(f"m = {m}, dt = {dt:g}", replace(seg, m=m, dt=dt))
+               for m, dt in ((49, 0.02), (49, 0.01), (49, 0.005), (49, 0.0025), (33, 0.01),
+                             (65, 0.01), (97, 0.01), (129, 0.01))]
+    segment.append(("adaptive (the default)", Numerics(save_dt=0.1)))
+    print()
+    table(f"shedding segment, delta0 = {seg.delta0:g}", segment)
+
+
+def table(title, cases):
     ts = list(WAGNER)
-    print("| case | " + " | ".join(f"err t={t:g}" for t in ts) + " |")
+    print(f"| {title} | " + " | ".join(f"err t={t:g}" for t in ts) + " |")
     print("|---|" + "---|" * len(ts))
     for name, num in cases:
         t, p = phi(num)

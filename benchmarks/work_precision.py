@@ -58,7 +58,8 @@ def fixed(dt, shedding, **kw):
 
 def methods(quick):
     dts = (0.02, 0.01) if quick else (0.02, 0.01, 0.005)
-    rtols = (1e-3, 1e-4) if quick else (1e-3, 1e-4, 1e-5, 3e-6, Numerics().rtol, 1e-6)
+    rtols = (1e-3, 1e-4) if quick else sorted({1e-3, 1e-4, Numerics().rtol, 1e-5, 3e-6, 1e-6},
+                                               reverse=True)
     out = [("fixed point", f"dt={dt:g}", fixed(dt, "point")) for dt in dts]
     out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment")) for dt in dts]
     out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r)) for r in rtols]

@@ -335,6 +335,19 @@ def last_crossing(t, f, threshold):
     return float(t[k] + (f[k] - threshold) / (f[k] - f[k + 1]) * (t[k + 1] - t[k]))
 
 
+def first_down_crossing(t, f, after=0.0):
+    """First time after `after` at which f(t) goes from > 0 to <= 0, by linear
+    interpolation between saved steps; NaN if it never does. The flip time t_cross of a
+    snap-through is that of y_mid (docs/convergence.md)."""
+    t = np.asarray(t, dtype=float)
+    f = np.asarray(f, dtype=float)
+    i = np.nonzero((f[:-1] > 0) & (f[1:] <= 0) & (t[:-1] > after))[0]
+    if i.size == 0:
+        return math.nan
+    k = int(i[0])
+    return float(t[k] + (t[k + 1] - t[k]) * f[k] / (f[k] - f[k + 1]))
+
+
 def flip_times(t, y):
     """(t1, t2, t3) of sec. 6: t1 = int Upsilon dt (trapezoid from t[0] to t_f),
     t2 / t3 = last times with Upsilon > 0.01 / 0.001 (`last_crossing`)."""

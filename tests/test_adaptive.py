@@ -123,3 +123,24 @@ def test_error_control_below_dt_min_is_a_recorded_failure():
     assert status == "failed"
     assert "dt_min" in reason and "t = " in reason
     assert 0.0 < stack(frames)["t"][-1] < 10.0
+
+
+@pytest.mark.slow
+def test_marginal_flip_time_does_not_depend_on_the_step():
+    """The marginal snap-through (R3 = 10, T0 = 1, A = 10 deg, R1 = 1, tack_time = 10):
+    with segment shedding and its fixed blob floor, the flip time (first downward zero of
+    y_mid after t = 15) moves by 0.12 % from dt = 0.02 to 0.005 (with a floor of dt/2:
+    0.33 %), and the adaptive default lands within 0.3 % of the dt = 0.005 run (measured
+    0.11 %; against dt = 0.00125, 0.13 %: docs/convergence.md)."""
+    from solver import diagnostics as dg
+
+    steady = simulate_steady(10.0, 1.0, 10.0, progress=False)
+
+    def flip_time(num):
+        r = simulate_tack(steady, R1=1.0, tack_time=10.0, tf=40.0, numerics=num, progress=False)
+        return dg.first_down_crossing(r.series["t"], dg.y_mid(r.series["y"]), after=15.0)
+
+    coarse, fine = (flip_time(Numerics(fixed_step=True, dt=dt)) for dt in (0.02, 0.005))
+    adaptive = flip_time(Numerics())
+    assert abs(coarse / fine - 1) < 0.002, (coarse, fine)
+    assert abs(adaptive / fine - 1) < 0.003, (adaptive, fine)

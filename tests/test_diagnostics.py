@@ -353,3 +353,12 @@ def test_chord_frame_measures_are_rotation_invariant(turn, rng):
            dg.mean_deflection(zr.real, zr.imag))
     np.testing.assert_allclose(rot, ref, rtol=1e-10)
     np.testing.assert_allclose(dg.deflection(zr.real, zr.imag), Y, atol=1e-14)
+
+
+def test_first_down_crossing_of_a_cosine():
+    t = np.linspace(0.0, 10.0, 2001)
+    f = np.cos(t)
+    # downward zeros at pi/2 + 2 pi k; the first after t = 3 is 5 pi / 2
+    assert abs(dg.first_down_crossing(t, f, after=3.0) - 2.5 * np.pi) < 1e-5
+    assert abs(dg.first_down_crossing(t, f) - 0.5 * np.pi) < 1e-5
+    assert np.isnan(dg.first_down_crossing(t, f, after=8.0))

@@ -21,14 +21,14 @@ def wagner_lift(numerics, A_deg=2.0, t_end=20.0):
 
 
 def test_wagner_impulsive_start_default_resolution():
+    """The default numerics: lift within 1 % of Wagner's for t >= 2 (measured 0.88 % at
+    t = 2, 0.43 % at t = 5; docs/convergence.md)."""
     num = Numerics(save_dt=0.1)
     t, phi, sim = wagner_lift(num)
     for tt, exact in WAGNER.items():
         err = abs(np.interp(tt, t, phi) / exact - 1)
-        if tt >= 5:
+        if tt >= 2:
             assert err < 0.01, (tt, err)
-        elif tt >= 2:
-            assert err < 0.03, (tt, err)
     # Kelvin: bound + free circulation = 0 to round-off
     assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
 
@@ -78,8 +78,8 @@ def test_non_flipping_tack_is_converged_in_fixed_dt():
 
 def test_wagner_segment_shedding_is_independent_of_dt_and_converges_in_m():
     """Newest vorticity as a segment (docs/convergence.md): the error at t = 5 changes by
-    0.02 % between dt = 0.02 and 0.005 (point shedding: 0.54 %) and falls with m
-    (0.68 % at m = 33, 0.51 % at 49, 0.42 % at 65)."""
+    0.03 % between dt = 0.02 and 0.005 (point shedding: 0.54 %) and falls with m
+    (0.64 % at m = 33, 0.46-0.48 % at 49, 0.38 % at 65)."""
     errs = {}
     for m, dt in ((49, 0.02), (49, 0.005), (33, 0.01), (65, 0.01)):
         t, phi, sim = wagner_lift(Numerics(m=m, dt=dt, save_dt=0.1, shedding="segment",

@@ -17,7 +17,7 @@ REPO = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 SBATCH = '''#!/usr/bin/env python3
-import os, pathlib, subprocess, sys
+import fcntl, os, pathlib, subprocess, sys
 state = pathlib.Path(os.environ["FAKE_SLURM_STATE"])
 args = sys.argv[1:]
 wrap, log = None, None
@@ -41,7 +41,10 @@ with open(state / "submissions.log", "a") as f:
 log = (log or f"slurm-{jobid}.out").replace("%j", jobid)
 pathlib.Path(log).parent.mkdir(parents=True, exist_ok=True)
 env = dict(os.environ, SLURM_JOB_ID=jobid, SLURM_JOBID=jobid)
-with open(log, "w") as out:
+# one job at a time: jobs started at once race in Snakemake's migration of the shared
+# .snakemake folder ("migration_underway"), and the retry would count as a submission
+with open(state / "run.lock", "w") as lock, open(log, "w") as out:
+    fcntl.flock(lock, fcntl.LOCK_EX)
     rc = subprocess.call(["bash", "-c", wrap], stdout=out, stderr=subprocess.STDOUT, env=env)
 (state / f"{jobid}.job").write_text(f"{jobid}|{'COMPLETED' if rc == 0 else 'FAILED'}\\n")
 print(jobid)
@@ -55,6 +58,17 @@ FAKES = {
     "srun": '#!/bin/sh\nwhile [ $# -gt 0 ]; do case "$1" in -*) shift ;; *) break ;; esac; done\n'
             'exec "$@"\n',
 }
+
+
+def _failed_logs(state, submissions):
+    """What a failed assertion shows: the submissions and the end of every failed job's log."""
+    out = [s[:200] for s in submissions]
+    for f in sorted(state.glob("*.job")):
+        if "FAILED" in f.read_text():
+            out.append(f"{f.name} FAILED")
+    for log in sorted(Path(REPO / ".snakemake" / "slurm_logs").rglob("*.log"))[-6:]:
+        out.append(f"--- {log}:\n" + log.read_text()[-1500:])
+    return "\n".join(out)
 
 
 @pytest.mark.parametrize("bundle", [1, 3])
@@ -80,7 +94,7 @@ def test_slurm_profile_submits_the_run_jobs(tmp_path, bundle):
     assert all("-t 30 " in s and "--mem 1000 " in s and "--cpus-per-task=1" in s for s in steady)
     if bundle == 1:                                    # 1 steady shape + 2 sweep runs
         tack = [s for s in submissions if "rule_tack_run" in s]
-        assert len(submissions) == 3 and len(tack) == 2
+        assert len(submissions) == 3 and len(tack) == 2, _failed_logs(state, submissions)
         assert all("-t 120 " in s and "--mem 1000 " in s for s in tack)
     else:                                              # the 2 sweep runs are one bundle
         tack = [s for s in submissions if "rule_tack_bundle_" in s]
