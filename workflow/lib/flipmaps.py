@@ -41,7 +41,7 @@ def tack_settings(config, fmap):
 
 def numerics_kwargs(numerics):
     """`solver.numerics.Numerics` keyword arguments of a config `numerics:` section, as the
-    solver CLI receives them (common.smk: numerics_args)."""
+    solver CLI receives them; common.smk's numerics_args turns them into its flags."""
     keys = ["m", "delta", "delta0", "save_dt", "shedding"]
     keys += ["fixed_step", "dt"] if numerics["fixed_step"] else ["rtol", "atol", "dt_max", "dt_min"]
     return {k: numerics[k] for k in keys}

@@ -215,13 +215,14 @@ def get_movie_input(wildcards):
 
 
 def numerics_args():
-    n = config["numerics"]
-    args = [f"--m {int(n['m'])}", f"--delta {rs.fmt(n['delta'])}", f"--delta0 {rs.fmt(n['delta0'])}",
-            f"--save-dt {rs.fmt(n['save_dt'])}", f"--shedding {n['shedding']}"]
-    if n["fixed_step"]:
-        args += ["--fixed-step", f"--dt {rs.fmt(n['dt'])}"]
-    else:
-        args += [f"--{k.replace('_', '-')} {rs.fmt(n[k])}" for k in ("rtol", "atol", "dt_max", "dt_min")]
+    """CLI flags of the config's `numerics:` (the keys of fm.numerics_kwargs, in its order)."""
+    args = []
+    for k, v in fm.numerics_kwargs(config["numerics"]).items():
+        flag = "--" + k.replace("_", "-")
+        if k == "fixed_step":
+            args.append(flag)
+        else:
+            args.append(f"{flag} {int(v) if k == 'm' else v if k == 'shedding' else rs.fmt(v)}")
     return args
 
 
