@@ -218,7 +218,7 @@ def numerics_args():
     """CLI flags of the config's `numerics:` (the keys of fm.numerics_kwargs, in its order)."""
     args = []
     for k, v in fm.numerics_kwargs(config["numerics"]).items():
-        flag = "--" + k.replace("_", "-")
+        flag = f"--{k.replace('_', '-')}"
         if k == "fixed_step":
             args.append(flag)
         else:
