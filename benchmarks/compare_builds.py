@@ -25,16 +25,15 @@ def load(folder):
     return groups.sweep(df)
 
 
-def cls(row):
-    """Flip class of a sweep run, or why it has none ('failed' before the usable time)."""
-    if not row["t_reached"] >= groups.T_MIN:
-        return "failed"
-    return str(row["flip"])
+def cls(t_reached, flip):
+    """Flip class of a sweep run, or 'failed' if it ended before the usable time (the rule of
+    groups.usable_sweep)."""
+    return str(flip) if t_reached >= groups.T_MIN else "failed"
 
 
 def counts(df):
     use = groups.usable_sweep(df)
-    return dict(rows=len(df), failed=int((df["t_reached"] < groups.T_MIN).sum()), usable=len(use),
+    return dict(rows=len(df), failed=len(df) - len(use), usable=len(use),
                 flipped=int((use["flip"] == "flipped").sum()))
 
 
@@ -74,8 +73,7 @@ def main():
     m = a.merge(b, on=list(KEY), suffixes=("_a", "_b"))
     rows = []
     for _, r in m.iterrows():
-        ka = cls({"t_reached": r["t_reached_a"], "flip": r["flip_a"]})
-        kb = cls({"t_reached": r["t_reached_b"], "flip": r["flip_b"]})
+        ka, kb = cls(r["t_reached_a"], r["flip_a"]), cls(r["t_reached_b"], r["flip_b"])
         if ka != kb:
             rows.append((r, ka, kb))
     print(f"\n{len(rows)} of {len(m)} sweep runs changed class:\n")

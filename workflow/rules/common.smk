@@ -222,7 +222,7 @@ def numerics_args():
         if k == "fixed_step":
             args.append(flag)
         else:
-            args.append(f"{flag} {int(v) if k == 'm' else v if k == 'shedding' else rs.fmt(v)}")
+            args.append(f"{flag} {v if isinstance(v, str) else rs.fmt(v)}")
     return args
 
 
