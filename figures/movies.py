@@ -2,7 +2,8 @@
 
 `make_movie(h5_path, mp4_path)`: left, the membrane (blue) at time t with its chord
 (dotted), the initial shape (light gray) and its mirror image, the flipped target (red
-dashed); right, the y(alpha,t) colour map of the whole run with a cursor at t and the
+dashed), and the free sheet from the file's latest snapshot at or before t (dots, red for
+positive and blue for negative circulation, area by |Gamma|); right, the y(alpha,t) colour map of the whole run with a cursor at t and the
 tack interval's hash marks. Frames are evenly spaced saved steps (at most `max_frames`).
 Frames are drawn by matplotlib with blitting (the static parts once, only the membrane,
 chord, cursor and title per frame) and piped to the ffmpeg binary of the PyPI package
@@ -16,6 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from solver import chebyshev
+from solver.io import wake_at
 
 from . import _common, _draw, style
 
@@ -27,14 +29,18 @@ def make_movie(h5_path, mp4_path, max_frames=400, fps=25, dpi=100):
     if why:
         raise RuntimeError(f"{h5_path}: {why}")
     import imageio_ffmpeg
-    fig, (ax, axm) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw=dict(width_ratios=[1, 1.4]))
+    fig, (ax, axm) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw=dict(width_ratios=[1.5, 1]))
     x, y = run.x, run.y
     ax.plot(x[0], y[0], color="0.8", lw=1)
     ax.plot(x[0], -y[0], color=style.SHAPE_MIRROR, ls="--", lw=1)
     line, = ax.plot(x[0], y[0], color=style.BLUE, lw=2)
     chord, = ax.plot([x[0, 0], x[0, -1]], [y[0, 0], y[0, -1]], color="0.4", ls=":", lw=0.8)
     pad = 0.1
-    ax.set_xlim(np.nanmin(x) - pad, np.nanmax(x) + pad)
+    snaps = run.result.wake_snapshots
+    st = np.asarray(snaps.get("t", np.zeros(0)))
+    wake = ax.scatter([], [], s=[], c=[], cmap=style.CMAP_Y, vmin=-1, vmax=1, lw=0)
+    # the free sheet leaves through the right edge: show a chord length of it
+    ax.set_xlim(np.nanmin(x) - pad, np.nanmax(x) + (2.0 if st.size else pad))
     ax.set_ylim(np.nanmin(y) - pad, np.nanmax(y) + pad)
     ax.set_aspect("equal")
     ax.set_xlabel("$x$")
@@ -53,7 +59,7 @@ def make_movie(h5_path, mp4_path, max_frames=400, fps=25, dpi=100):
     fig.suptitle(run.label(("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")),
                  fontsize=8)
     frames = np.unique(np.linspace(0, run.t.size - 1, min(max_frames, run.t.size)).astype(int))
-    moving = (line, chord, cursor, title)
+    moving = (line, chord, cursor, title) + ((wake,) if st.size else ())
     for art in moving:
         art.set_animated(True)
     fig.set_dpi(dpi)
@@ -73,6 +79,12 @@ def make_movie(h5_path, mp4_path, max_frames=400, fps=25, dpi=100):
             chord.set_data([x[k, 0], x[k, -1]], [y[k, 0], y[k, -1]])
             cursor.set_xdata([run.t[k], run.t[k]])
             title.set_text(f"t = {run.t[k]:.1f}")
+            if st.size:
+                i = max(0, int(np.searchsorted(st, run.t[k] + 1e-9)) - 1)
+                w = wake_at(run.result, i)
+                wake.set_offsets(np.column_stack([w["x"], w["y"]]))
+                wake.set_array(np.sign(w["gamma"]))
+                wake.set_sizes(2.0 + 4e3 * np.abs(w["gamma"]))
             for art in moving:
                 art.axes.draw_artist(art)
             canvas.blit(fig.bbox)

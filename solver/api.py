@@ -10,11 +10,12 @@ from dataclasses import replace
 import numpy as np
 
 from . import chebyshev as ch
-from .io import SERIES_1D, SERIES_2D, Result
+from .io import SERIES_1D, SERIES_2D, Result, pack_snapshots
 from .kinematics import Ramp, Tack
+from .diagnostics import failure_mechanism
 from .forces import forces
 from .membrane import Phys, evaluate, make_work, no_free_sheet, operators, rest_history
-from .numerics import Numerics, numerics_attrs
+from .numerics import WAKE_SAVE_DT, Numerics, numerics_attrs
 from .runner import run, stack
 from .simulation import STARTING_VORTEX_DISTANCE, Simulation
 from .steady import steady_solve
@@ -40,6 +41,16 @@ def _step_history(sim, frames):
                 h_max=float(max(h_hi)) if h_hi else np.nan)
 
 
+def _failure(status, reason, series, alpha):
+    """Attributes naming what happened before a failed run stopped
+    (`diagnostics.failure_mechanism`): failure_mechanism ('' for a completed run) and
+    failure_t, the time of that event."""
+    if status != "failed":
+        return dict(failure_mechanism="", failure_t=np.nan)
+    mech, t_ev = failure_mechanism(series, alpha, reason)
+    return dict(failure_mechanism=mech, failure_t=t_ev)
+
+
 def _y_defl(Z):
     """Max distance from the chord line (for choosing among steady seeds)."""
     c = (Z[-1] - Z[0]) / abs(Z[-1] - Z[0])
@@ -47,7 +58,8 @@ def _y_defl(Z):
 
 
 def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.0,
-                    progress=True, checkpoint=None, checkpoint_every=120.0):
+                    progress=True, checkpoint=None, checkpoint_every=120.0,
+                    wake_save_dt=WAKE_SAVE_DT):
     """Steady shape at angle of attack -A (paper sec. 3).
 
     1. Ramp Theta(t) = -(1 - exp(-(t/5)^3)) A from the flat membrane at rest (eq. (13)),
@@ -69,9 +81,10 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
     Z0 = a.astype(np.complex128) + 1j * bump * (1.0 - a * a)
     sim = Simulation(R1, R3, T0, kin, ramp_num, Z0)
     meta = dict(kind="steady", R1=R1, R3=R3, T0=T0, A=A, bump=bump, **numerics_attrs(num))
+    snaps = []
     frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="steady",
                                  checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-                                 meta=meta)
+                                 meta=meta, snapshots=snaps, wake_save_dt=wake_save_dt)
     Zr = sim.Z1.copy()
     lift_ramp = frames[-1]["lift"]
     converged = False
@@ -108,18 +121,22 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
             frames[-1] = f
         else:
             reason = "steady polish did not converge; last row is the ramp state"
+    series = _series(frames)
     attrs = dict(kind="steady", status=status, status_reason=reason,
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=float(R3), T0=float(T0),
                  A=float(A), eta=5.0, t_f=float(tf), bump=float(bump),
                  steady_converged=int(converged), ramp_lift_end=float(lift_ramp),
                  ramp_rtol=float(ramp_num.rtol),
                  polish_shift=shift, wake_dipole_lost=sim.dipole_lost,
+                 n_absorbed=sim.n_absorbed, gamma_absorbed=sim.gamma_absorbed,
+                 wake_save_dt=float(wake_save_dt), **_failure(status, reason, series, a),
                  n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames),
                  n_newton=sim.n_iter)
     attrs.update(numerics_attrs(num))
     wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),
                 gamma=sim.gw[:sim.nw].copy())
-    return Result(attrs=attrs, alpha=a, series=_series(frames), wake=wake)
+    return Result(attrs=attrs, alpha=a, series=series, wake=wake,
+                  wake_snapshots=pack_snapshots(snaps))
 
 
 #: Wagner's function Phi(t) (t in half-chords), from Theodorsen's function: the lift of a
@@ -150,7 +167,7 @@ def initial_state(steady):
 
 def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, tf=500.0,
                   numerics=None, progress=True, initial_path="", checkpoint=None,
-                  checkpoint_every=120.0):
+                  checkpoint_every=120.0, wake_save_dt=WAKE_SAVE_DT):
     """Tacking run from a steady result (paper secs. 4-7).
 
     The membrane starts at rest in the steady shape with the steady bound circulation
@@ -172,20 +189,25 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, 
     meta = dict(kind="tack", R1=R1, R3=R3, T0=T0, A=A, tack_time=tack_time, xi=xi,
                 sigma=sigma, chord=chord, t_i=t_i, Z0=[Z0.real.tolist(), Z0.imag.tolist()],
                 **numerics_attrs(num))
+    snaps = []
     frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="tack",
                                  checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-                                 meta=meta)
+                                 meta=meta, snapshots=snaps, wake_save_dt=wake_save_dt)
+    series = _series(frames)
     attrs = dict(kind="tack", status=status, status_reason=reason,
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
                  tack_time=float(tack_time), xi=float(xi), sigma=float(sigma),
                  chord=float(chord), t_i=float(t_i), t_f=float(tf), initial=str(initial_path),
                  n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames), n_newton=sim.n_iter,
-                 wake_dipole_lost=sim.dipole_lost)
+                 wake_dipole_lost=sim.dipole_lost, n_absorbed=sim.n_absorbed,
+                 gamma_absorbed=sim.gamma_absorbed, wake_save_dt=float(wake_save_dt),
+                 **_failure(status, reason, series, sim.alpha))
     attrs.update({k: v for k, v in kin.attrs().items() if k not in attrs})
     attrs.update(numerics_attrs(num))
     wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),
                 gamma=sim.gw[:sim.nw].copy())
-    return Result(attrs=attrs, alpha=sim.alpha, series=_series(frames), wake=wake)
+    return Result(attrs=attrs, alpha=sim.alpha, series=series, wake=wake,
+                  wake_snapshots=pack_snapshots(snaps))
 
 
 def _resample(Z, m):

@@ -15,7 +15,7 @@ import tempfile
 import traceback
 from pathlib import Path
 
-from .numerics import SHEDDING, Numerics
+from .numerics import SHEDDING, WAKE_SAVE_DT, Numerics
 from .ranges import NUMERICS, PARAMETERS
 
 DEFAULTS = Numerics()
@@ -127,9 +127,21 @@ def _add_numerics(p):
     g.add_argument("--delta0", type=_ranged("--delta0", "delta0"), default=DEFAULTS.delta0,
                    help="segment shedding: blob radius floor of every shed element, in half-chords "
                         f"(default {DEFAULTS.delta0:g}; point shedding uses dt/2 instead)")
+    g.add_argument("--wrinkling", action="store_true",
+                   help="no compressive tension: T = max(T0 + R3 (ds/dalpha - 1), 0), a membrane "
+                        "without bending rigidity wrinkles instead (docs/method.md; default: "
+                        "the elastic law everywhere)")
+    g.add_argument("--absorb", type=_ranged("--absorb", "absorb"), default=DEFAULTS.absorb,
+                   help="a free-sheet element closer to the membrane than this many lengths of "
+                        "the nearest panel joins the bound sheet, its circulation kept "
+                        f"(docs/method.md; 0: never; default {DEFAULTS.absorb:g})")
     g.add_argument("--save-dt", type=_ranged("--save-dt", "save_dt"),
                    default=DEFAULTS.save_dt,
                    help=f"interval between saved steps, a multiple of --dt (default {DEFAULTS.save_dt})")
+    g.add_argument("--wake-save-dt", type=_ranged("--wake-save-dt", "wake_save_dt"),
+                   default=WAKE_SAVE_DT,
+                   help="interval between saved snapshots of the free sheet (group "
+                        f"/wake_snapshots, docs/hdf5.md; 0: none; default {WAKE_SAVE_DT:g})")
     g.add_argument("--shedding", choices=SHEDDING, default=DEFAULTS.shedding,
                    help="model of the vorticity shed in the current step: 'point' (one blob at "
                         "the trailing edge) or 'segment' (a uniform segment behind it, less "
@@ -225,7 +237,8 @@ def _numerics(args):
         chosen = {k: v for k, v in adaptive.items() if v is not None}
     try:
         return Numerics(m=args.m, delta=args.delta, delta0=args.delta0, save_dt=args.save_dt,
-                        shedding=args.shedding, **chosen).validate()
+                        shedding=args.shedding, absorb=args.absorb, wrinkling=args.wrinkling,
+                        **chosen).validate()
     except ValueError as exc:
         msg = str(exc).replace("_", "-").replace(" dt (", " --dt (")
         raise InputError(f"--{msg}") from None
@@ -382,7 +395,8 @@ def _dispatch(args):
                 if fh.read(4) != b"PK\x03\x04":
                     raise InputError(f"--checkpoint: {ckpt} exists and is not a checkpoint "
                                      "file (refusing to overwrite it)")
-    restart = dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every)
+    restart = dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every,
+                   wake_save_dt=args.wake_save_dt)
     if args.command == "steady":
         from .api import simulate_steady
         res = simulate_steady(args.R3, args.T0, args.A, R1=args.R1, tf=args.tf, numerics=num,

@@ -449,12 +449,69 @@ def _finite_frames(x, y):
     return bool(np.all(np.isfinite(x)) and np.all(np.isfinite(y)))
 
 
+#: A turning angle above this between adjacent membrane panels (radians) is a fold.
+FOLD_TURN = math.pi / 2
+#: Free-sheet contact: an element closer than this fraction of the nearest panel's length.
+CONTACT_PANELS = 0.5
+#: How far back from the stop `failure_mechanism` looks (time units).
+FAILURE_WINDOW = 2.0
+
+
+def _panel_length(x, y, alpha, a):
+    j = int(np.clip(np.searchsorted(alpha, a) - 1, 0, alpha.size - 2))
+    return float(np.hypot(x[j + 1] - x[j], y[j + 1] - y[j]))
+
+
+def failure_mechanism(series, alpha, reason="", window=FAILURE_WINDOW):
+    """What happened before a run stopped: (mechanism, time of the event), from the saved
+    fold and proximity records (docs/hdf5.md) of the last `window` time units.
+
+    The first of two events decides: a fold, the membrane turning by more than FOLD_TURN
+    between two adjacent panels ('fold, leading edge' at alpha < -0.9, 'fold, trailing edge'
+    at alpha > 0.9, else 'fold, interior'), or a free-sheet element closer to the membrane
+    than CONTACT_PANELS times the nearest panel's length ('sheet contact'). Without either:
+    'runaway stretch' when that is the solver's reason, else 'unclassified'; a file without
+    the records gives ('', nan).
+    """
+    if "turn_max" not in series or "prox_dist" not in series:
+        return "", math.nan
+    t = np.asarray(series["t"])
+    alpha = np.asarray(alpha)
+    for i in np.flatnonzero(t >= t[-1] - window):
+        if series["turn_max"][i] > FOLD_TURN:
+            a = series["turn_alpha"][i]
+            where = "leading edge" if a < -0.9 else "trailing edge" if a > 0.9 else "interior"
+            return f"fold, {where}", float(t[i])
+        d = series["prox_dist"][i]
+        if np.isfinite(d) and d < CONTACT_PANELS * _panel_length(
+                series["x"][i], series["y"][i], alpha, series["prox_alpha"][i]):
+            return "sheet contact", float(t[i])
+    if "runaway stretch" in reason:
+        return "runaway stretch", float(t[-1])
+    return "unclassified", math.nan
+
+
+def contact_summary(series):
+    """Extremes over the saved steps of the free-sheet proximity and fold records
+    (docs/hdf5.md): prox_min (smallest distance of the free sheet to the membrane away from
+    the trailing edge; None if no element ever came beside it), tension_min, turn_max.
+    None for files without these records."""
+    out = {}
+    for key, name, fn in (("prox_min", "prox_dist", np.nanmin),
+                          ("tension_min", "tension_min", np.nanmin),
+                          ("turn_max", "turn_max", np.nanmax)):
+        v = np.asarray(series.get(name, np.zeros(0)), dtype=float)
+        out[key] = plain(float(fn(v))) if v.size and np.isfinite(v).any() else None
+    return out
+
+
 def summarize(result):
     """One run as a flat dict of plain Python values (docs/interfaces.md).
 
     Keys: every attribute of the file, then status, t_reached, y_defl, lift, drag,
     lift_noLES, drag_noLES, kappa_bar (last saved step) and, for kind == 'tack',
-    y_dist, t1, t2, t3, flip, oscillation and oscillating. Whatever cannot be computed
+    y_dist, t1, t2, t3, flip, oscillation and oscillating, and the extremes of the
+    membrane and free-sheet records (`contact_summary`). Whatever cannot be computed
     (no saved step, non-finite data, A = 0, a run that ended before t = 150 for
     oscillation) is None; flip is 'indeterminate' for runs that ended before t = 150.
     """
@@ -480,6 +537,7 @@ def summarize(result):
         if _finite_frames(xl, yl):
             out["y_defl"] = plain(y_defl(xl, yl))
             out["kappa_bar"] = plain(closest_arc(xl, yl)[0])
+    out.update(contact_summary(series))
     if attrs.get("kind") == "tack":
         out.update({"y_dist": None, "t1": None, "t2": None, "t3": None,
                     "flip": INDETERMINATE, "oscillation": None, "oscillating": None})

@@ -23,7 +23,9 @@ SCHEMA_VERSION = 1
 
 # Per-saved-step datasets, in the order documented in docs/hdf5.md.
 SERIES_1D = ("t", "lift", "drag", "lift_noLES", "drag_noLES", "theta", "chord",
-             "gamma_bound", "wall_time", "n_wake", "steps_per_save", "h_min", "h_max")
+             "gamma_bound", "wall_time", "n_wake", "steps_per_save", "h_min", "h_max",
+             "n_absorbed", "prox_dist", "prox_alpha", "prox_t_shed", "prox_radius",
+             "tension_min", "turn_max", "turn_alpha")
 SERIES_2D = ("x", "y", "p", "gamma")
 
 
@@ -78,6 +80,7 @@ class Result:
     series: dict
     wake: dict = field(default_factory=dict)
     extra: dict = field(default_factory=dict)
+    wake_snapshots: dict = field(default_factory=dict)
 
     def __getattr__(self, name):
         series = self.__dict__.get("series", {})
@@ -116,6 +119,10 @@ def write_result(path, result):
             g = f.create_group("wake")
             for name, arr in result.wake.items():
                 _dataset(g, name, arr, _CHECK)
+            if result.wake_snapshots:
+                w = f.create_group("wake_snapshots")
+                for name, arr in result.wake_snapshots.items():
+                    _dataset(w, name, arr, _PACK)
             if result.extra:
                 e = f.create_group("extra")
                 for name, arr in result.extra.items():
@@ -230,13 +237,36 @@ def load(path):
                       if isinstance(f[k], h5py.Dataset) and k != "alpha"}
             wake = {k: v[()] for k, v in f["wake"].items()} if "wake" in f else {}
             extra = {k: v[()] for k, v in f["extra"].items()} if "extra" in f else {}
+            snaps = ({k: v[()] for k, v in f["wake_snapshots"].items()}
+                     if "wake_snapshots" in f else {})
     except ResultFileError:
         raise
     except Exception as exc:  # truncated/corrupt data: h5py raises OSError, KeyError, ...
         raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
-    res = Result(attrs=attrs, alpha=alpha, series=series, wake=wake, extra=extra)
+    res = Result(attrs=attrs, alpha=alpha, series=series, wake=wake, extra=extra,
+                 wake_snapshots=snaps)
     check_result(res, path)
     return res
+
+
+def pack_snapshots(snapshots):
+    """Free-sheet snapshots (`runner.wake_snapshot` dicts) -> the /wake_snapshots datasets:
+    t and count per snapshot, and x, y, gamma, t_shed of all snapshots end to end."""
+    if not snapshots:
+        return {}
+    out = dict(t=np.array([w["t"] for w in snapshots]),
+               count=np.array([w["gamma"].size for w in snapshots], dtype=np.int64))
+    for k in ("x", "y", "gamma", "t_shed"):
+        out[k] = np.concatenate([w[k] for w in snapshots])
+    return out
+
+
+def wake_at(result, i):
+    """Snapshot i of a result's free sheet: dict of t, x, y, gamma, t_shed."""
+    w = result.wake_snapshots
+    ends = np.cumsum(w["count"])
+    lo, hi = ends[i] - w["count"][i], ends[i]
+    return dict(t=float(w["t"][i]), **{k: w[k][lo:hi] for k in ("x", "y", "gamma", "t_shed")})
 
 
 def check_result(res, path="result"):

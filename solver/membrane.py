@@ -4,13 +4,14 @@ Unknowns of one implicit step: the interior node positions u = (x_1..x_{m-2}, y_
 For a given u the flow is linear: `evaluate` solves the bound-sheet system for q and the
 shed circulation, computes [p] and returns the residual of
     R1 d_tt zeta - d_alpha(T shat) + [p] ds/dalpha nhat = 0,   T = T0 + R3 (ds/dalpha - 1)
-at the interior nodes. Time derivatives are variable-step BDF2:
+at the interior nodes (with `Phys.T_floor`: T = max(T0 + R3 (ds/dalpha - 1), T_floor)).
+Time derivatives are variable-step BDF2:
     d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}.
 Argument bundles are namedtuples (numba compiles them like tuples, Python reads fields by name):
     Ops        operators of the node grid, from `operators(m)`
     History    BDF2 coefficients and the time history of zeta, d_t zeta and Gamma(alpha)
     FreeSheet  free sheet at t^{n+1} (d2w: squared blob radii) and the shedding model
-    Phys       membrane parameters (R1, R3, T0)
+    Phys       membrane parameters (R1, R3, T0) and the tension floor
     Work       preallocated arrays that `evaluate` fills, from `make_work(m)`
 The free-sheet velocity at the nodes, `Work.W`, is an input: the time step evaluates it
 once per step at the predicted node positions (the free sheet is explicit anyway; the
@@ -61,7 +62,10 @@ FreeSheet.__doc__ = """First nw elements of the free sheet (positions, circulati
 radii), the squared radius and placement of the element shed this step (point model), the
 step dt, and segment = True for the segment model of the newest vorticity (docs/method.md)."""
 
-Phys = namedtuple("Phys", "R1 R3 T0")
+Phys = namedtuple("Phys", "R1 R3 T0 T_floor", defaults=(-np.inf,))
+Phys.__doc__ = """Membrane parameters (eq. (4), eq:membrane) and the smallest tension the membrane
+carries: -inf (the elastic law everywhere) or 0 (wrinkling: no compressive tension,
+`Numerics.wrinkling`, docs/method.md)."""
 
 Work = namedtuple("Work", "Z Za Zaa sa shat nhat Zt Ztt R W Kn A b q mu tau Gam Gt p ps Ts dTs")
 Work.__doc__ = """Arrays filled by `evaluate`: geometry (Z, d_alpha Z, d_alpha^2 Z, stretch sa,
@@ -114,7 +118,7 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     alpha, sq, D, P, G, wcheb, top, inv_da = ops
     a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2 = hist
     zw, gw, d2w, nw, d2new, place, dt, segment = wake
-    R1, R3, T0 = phys
+    R1, R3, T0, T_floor = phys
     Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs = work
     m = alpha.size
     ni = m - 2
@@ -173,7 +177,7 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     pressure_jump(Gt, mu, tau, q, sq, sa, p, ps)
     # membrane equation (eq. (4)) at interior nodes
     for i in range(m):
-        Ts[i] = (T0 + R3 * (sa[i] - 1.0)) * shat[i]
+        Ts[i] = max(T0 + R3 * (sa[i] - 1.0), T_floor) * shat[i]
     matvec(D, Ts, dTs)
     for k in range(ni):
         i = k + 1

@@ -9,6 +9,10 @@ from .ranges import NUMERICS
 
 SHEDDING = ("point", "segment")
 
+#: Interval between the saved snapshots of the free sheet (file group /wake_snapshots);
+#: an output setting, not part of the numerics.
+WAKE_SAVE_DT = 1.0
+
 
 @dataclass
 class Numerics:
@@ -32,6 +36,8 @@ class Numerics:
     atol: float = 3e-6          # ... and absolute (half-chords)
     dt_max: float = 0.1         # largest adaptive step
     dt_min: float = 1e-6        # an adaptive step that must go below this ends the run
+    wrinkling: bool = False     # True: no compressive tension, T = max(T0 + R3 (ds/dalpha - 1), 0)
+    absorb: float = 0.0         # free-sheet element closer to the membrane than absorb x panel length joins the bound sheet (0: never)
 
     def validate(self):
         for name, rng in NUMERICS.items():

@@ -74,6 +74,7 @@ NUMERICS = {
     "atol": Range(0, 1, lo_open=True),
     "dt_max": Range(0, 1, lo_open=True),
     "dt_min": Range(0, 1, lo_open=True),
+    "absorb": Range(0, 2),
 }
 
 #: Physical parameters and run times (CLI flags; config grids may ask for less).
@@ -90,4 +91,5 @@ PARAMETERS = {
     "t_i": NONNEGATIVE,
     "t_f": POSITIVE,
     "checkpoint_every": POSITIVE,
+    "wake_save_dt": NONNEGATIVE,
 }

@@ -13,7 +13,7 @@ from .stepsize import GROW_MAX, StepController
 
 
 def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None,
-        checkpoint_every=120.0, meta=None):
+        checkpoint_every=120.0, meta=None, snapshots=None, wake_save_dt=0.0):
     """Step `sim` to t_end, saving a frame at every t_start + k save_dt (and at t_end).
 
     Steps are error-controlled (`_adaptive`) unless sim.num.fixed_step, when they are
@@ -21,13 +21,17 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None
     previous one and their smallest and largest size. With `checkpoint` (a path), the
     full state is written there every `checkpoint_every` wall seconds; if the file exists
     and its `meta` matches, the run resumes from it (bitwise identical to an uninterrupted
-    run). Returns (frames, status, reason) with status 'completed' or 'failed'.
+    run). With a list `snapshots` and wake_save_dt > 0, a snapshot of the free sheet
+    (`wake_snapshot`) is appended to it at the first frame and then every wake_save_dt
+    (rounded to a whole number of frames), and at the last frame.
+    Returns (frames, status, reason) with status 'completed' or 'failed'.
     """
     num = sim.num
     t_start = sim.t
     meta = dict(meta or {}, t_start=t_start, t_end=t_end, save_dt=save_dt, dt=num.dt)
     meta = json.loads(json.dumps(meta))
-    loop = _Loop(sim, t_end, save_dt, progress, label, every, checkpoint, checkpoint_every, meta)
+    loop = _Loop(sim, t_end, save_dt, progress, label, every, checkpoint, checkpoint_every, meta,
+                 snapshots, wake_save_dt)
     resumed = loop.resume()
     if num.fixed_step:
         status, reason = _fixed(loop, resumed)
@@ -36,15 +40,26 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None
     frames = loop.frames
     if status == "failed" and frames[-1]["t"] < sim.t:
         loop.save_frame()
+    loop.snapshot(last=True)
     return frames, status, reason
+
+
+def wake_snapshot(sim):
+    """The free sheet now: time, element positions, circulations and shed times."""
+    nw = sim.nw
+    return dict(t=sim.t, x=sim.zw[:nw].real.copy(), y=sim.zw[:nw].imag.copy(),
+                gamma=sim.gw[:nw].copy(), t_shed=sim.tw[:nw].copy())
 
 
 class _Loop:
     """What both loops share: frames, step statistics, progress lines and checkpoints."""
 
     def __init__(self, sim, t_end, save_dt, progress, label, every, checkpoint,
-                 checkpoint_every, meta):
+                 checkpoint_every, meta, snapshots, wake_save_dt):
         self.sim, self.t_end, self.save_dt = sim, t_end, save_dt
+        self.snapshots = snapshots
+        self.snap_every = (max(1, int(round(wake_save_dt / save_dt)))
+                           if snapshots is not None and wake_save_dt > 0 else 0)
         self.progress, self.label, self.every = progress, label, every
         self.checkpoint, self.checkpoint_every, self.meta = checkpoint, checkpoint_every, meta
         self.t_start = sim.t
@@ -68,13 +83,15 @@ class _Loop:
         pos = None
         if path is not None and os.path.exists(path):
             try:
-                cmeta, pos, state, frames = ckpt.load(path)
+                cmeta, pos, state, frames, snaps = ckpt.load(path)
             except ValueError as exc:
                 print(f"{label} ignoring {exc}", file=sys.stderr, flush=True)
                 cmeta = None
             if cmeta == self.meta:
                 sim.set_state(state)
                 self.frames = frames
+                if self.snap_every:
+                    self.snapshots[:] = snaps
                 self.wall_offset = frames[-1]["wall_time"]
                 print(f"{label} resuming from checkpoint {path} at t = {sim.t:g}",
                       file=sys.stderr, flush=True)
@@ -97,6 +114,16 @@ class _Loop:
         f["h_max"] = self.h_hi if self.n_interval else np.nan
         self.frames.append(f)
         self._interval_reset()
+        if self.snap_every and (len(self.frames) - 1) % self.snap_every == 0:
+            self.snapshot()
+
+    def snapshot(self, last=False):
+        """Append a free-sheet snapshot (at the last frame only if it has none yet)."""
+        if not self.snap_every:
+            return
+        if last and self.snapshots and self.snapshots[-1]["t"] == self.sim.t:
+            return
+        self.snapshots.append(wake_snapshot(self.sim))
 
     def tick(self, position, done, can_checkpoint=True):
         """Checkpoint and progress between steps; position is what `resume` gives back."""
@@ -104,7 +131,8 @@ class _Loop:
         sim = self.sim
         if (self.checkpoint is not None and can_checkpoint and not done
                 and now - self.last_ckpt > self.checkpoint_every):
-            ckpt.save(self.checkpoint, sim, self.frames, position, self.meta)
+            ckpt.save(self.checkpoint, sim, self.frames, position, self.meta,
+                      self.snapshots if self.snap_every else None)
             self.last_ckpt = time.perf_counter()
         if self.progress and now - self.last_print > self.every:
             elapsed = now - self.wall0 - self.wall_offset

@@ -6,6 +6,8 @@ One step t -> t + h:
   3. solve the membrane + bound-sheet equations at t + h by chord-Newton (membrane.newton),
      implicit BDF2, shedding one new element whose circulation is fixed by Kelvin's theorem,
   4. append it, update velocities, coarsen the far wake (wake.coarsen).
+Before the solve, free-sheet elements that have come back against the membrane (closer than
+`Numerics.absorb` panel lengths) join the bound sheet (`Simulation._absorb`).
 A step that fails (after a fresh Jacobian) is retried as two half steps, down to h/8
 (`Simulation.advance`); the run loop (solver.runner) ends a run that still cannot go on.
 """
@@ -15,10 +17,14 @@ from . import chebyshev as ch
 from .bound_sheet import sheet_velocity_at
 from .forces import forces
 from .membrane import FreeSheet, History, Phys, evaluate, make_work, newton, operators, rest_history
-from .wake import blob_radii, coarsen, wake_self_velocity, wake_velocity_at
+from .wake import (absorbed_elements, absorbed_history_offset, blob_radii, coarsen,
+                   membrane_proximity, wake_self_velocity, wake_velocity_at)
 
 #: The tack's starting vortex sits this far downstream (in half-chords).
 STARTING_VORTEX_DISTANCE = 1.0e4
+
+#: Initial length of the free-sheet arrays (doubled when full).
+WAKE_CAPACITY = 4096
 
 
 #: Milne's constant for BDF2 with a quadratic predictor at constant steps: local error
@@ -62,11 +68,11 @@ class Simulation:
     """
 
     STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
-                    "d2w", "r0w", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
+                    "d2w", "r0w", "tw", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
     STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps", "n_rejected",
-                     "dipole_lost")
+                     "dipole_lost", "n_absorbed", "gamma_absorbed")
     REBUILT = ("R1", "R3", "T0", "shape", "kin", "num", "m", "ops", "alpha", "work", "_grid",
-               "_lowpass")
+               "_lowpass", "_pdist", "_pwhere", "_pidx")
 
     def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None, shape=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
@@ -86,13 +92,16 @@ class Simulation:
         self.Z2 = self.Z1.copy()
         self.V1 = np.zeros(m, dtype=np.complex128)
         self.V2 = self.V1.copy()
-        cap = 4096
+        cap = WAKE_CAPACITY
         self.zw = np.zeros(cap, dtype=np.complex128)
         self.gw = np.zeros(cap)
         self.uw = np.zeros(cap, dtype=np.complex128)
         self.uw_prev = np.zeros(cap, dtype=np.complex128)
         self.d2w = np.zeros(cap)
         self.r0w = np.full(cap, self._delta0(numerics.dt))   # blob radius floor of each element
+        self.tw = np.full(cap, self.t)                       # time each element was shed
+        self._pdist, self._pwhere = np.zeros(cap), np.zeros(cap)   # proximity scratch
+        self._pidx = np.zeros(cap, dtype=np.int64)
         self.nw = 0
         if wake is not None:
             zw, gw = wake
@@ -109,6 +118,8 @@ class Simulation:
         self.n_steps = 0
         self.n_rejected = 0
         self.dipole_lost = 0.0      # first moment changed by opposite-sign merges (wake.coarsen)
+        self.n_absorbed = 0         # elements joined to the bound sheet (`_absorb`) ...
+        self.gamma_absorbed = 0.0   # ... and the sum of their |Gamma|
         # bound-sheet state of the initial shape (steady flow solve: membrane at rest)
         u = self._unknowns(self.Z1)
         F = np.empty(u.size)
@@ -145,6 +156,7 @@ class Simulation:
         self.zw[self.nw] = z
         self.gw[self.nw] = -self.gamma_bound
         self.r0w[self.nw] = self._delta0(self.num.dt)
+        self.tw[self.nw] = self.t
         self.nw += 1
         self._velocities_of_wake()
         self.uw_prev[:self.nw] = self.uw[:self.nw]
@@ -154,7 +166,7 @@ class Simulation:
         return np.concatenate([Z[1:-1].real, Z[1:-1].imag])
 
     def _phys(self):
-        return Phys(self.R1, self.R3, self.T0)
+        return Phys(self.R1, self.R3, self.T0, 0.0 if self.num.wrinkling else -np.inf)
 
     def set_grid(self, t0, dt, n):
         """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n."""
@@ -207,7 +219,8 @@ class Simulation:
 
     def _ensure_capacity(self):
         if self.nw + 2 > self.zw.size:
-            for name in ("zw", "gw", "uw", "uw_prev", "d2w", "r0w"):
+            for name in ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw", "_pdist", "_pwhere",
+                         "_pidx"):
                 old = getattr(self, name)
                 new = np.zeros(2 * old.size, dtype=old.dtype)
                 new[:old.size] = old
@@ -280,10 +293,19 @@ class Simulation:
         zte = self._te(t1)
         self._radii(zte)
         a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
-        hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, self.Gam1, self.Gam2)
         Zpred, Vpred = self._predict(h)
         if self.shape is not None:
-            Zp = np.asarray(self.shape(t1), dtype=np.complex128)
+            Zm = np.asarray(self.shape(t1), dtype=np.complex128)
+        else:
+            Zm = Zpred.copy()
+            Zm[-1] = zte
+        absorbed, g_absorbed, dGam = self._absorb(Zm)
+        Gam1, Gam2 = self.Gam1, self.Gam2
+        if absorbed is not None:
+            Gam1, Gam2 = Gam1 + dGam, Gam2 + dGam
+        hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, Gam1, Gam2)
+        if self.shape is not None:
+            Zp = Zm
             wake_velocity_at(Zp, self.zw, self.gw, nw, self.d2w, work.W)
             F = np.empty(2 * (m - 2))
             try:
@@ -294,8 +316,7 @@ class Simulation:
                 status, gnew, znew = 2, 0.0, 0j
             its, nj = 0, 0
         else:
-            Zguess = Zpred.copy()
-            Zguess[-1] = zte
+            Zguess = Zm
             wake_velocity_at(Zguess, self.zw, self.gw, nw, self.d2w, work.W)
             u = self._unknowns(Zguess)
             if self.jac_h is None or (self.jac_h != a0 if self.num.fixed_step else
@@ -314,6 +335,7 @@ class Simulation:
         sa = work.sa
         if status != 0 or not np.all(np.isfinite(sa)) or sa.max() > 20.0:
             self.zw[:nw] = zw_save
+            self._restore(absorbed, g_absorbed)
             self.have_jac = False
             reason = {1: "Newton did not converge", 2: "singular or non-finite linear system"}.get(
                 status, "runaway stretch or non-finite state")
@@ -324,17 +346,24 @@ class Simulation:
             err = self._local_error(h, Zpred, Vpred)
             if not err <= max_error:
                 self.zw[:nw] = zw_save
+                self._restore(absorbed, g_absorbed)
                 self.n_rejected += 1
                 return err
         self.Z2, self.Z1 = self.Z1, work.Z.copy()
         self.V2, self.V1 = self.V1, work.Zt.copy()
-        self.Gam2, self.Gam1 = self.Gam1, work.Gam.copy()
+        self.Gam2, self.Gam1 = Gam1, work.Gam.copy()
         self.q = work.q.copy()
         self._accept_work()
+        if absorbed is not None:
+            self._remove(absorbed)
+            self.n_absorbed += absorbed.size
+            self.gamma_absorbed += float(np.abs(g_absorbed).sum())
+            nw = self.nw
         self._ensure_capacity()
         self.zw[nw] = znew
         self.gw[nw] = gnew
         self.r0w[nw] = self._delta0(h)
+        self.tw[nw] = t1
         self.nw = nw + 1
         self.uw_prev[:self.nw] = self.uw[:self.nw]
         self._velocities_of_wake()
@@ -342,10 +371,91 @@ class Simulation:
         self.t = t1
         self.h_prev = h
         self.n_steps += 1
-        self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.r0w, self.nw,
+        self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.r0w, self.tw, self.nw,
                                    zte, self.num.wake_dmin, self.num.wake_eps)
         self.dipole_lost += lost
         return err
+
+    # ---- free sheet against the membrane ------------------------------------------
+    def _absorb(self, Zm):
+        """Free-sheet elements that join the bound sheet in this step (membrane at Zm).
+
+        An element whose nearest membrane point is not the trailing edge and that is closer
+        than `Numerics.absorb` times that panel's length sits below the membrane's resolution:
+        the bound sheet cannot cancel its normal velocity between the nodes, and its image
+        would need more modes than there are nodes. Its circulation goes to the body instead:
+        it is left out of the step's Kelvin sum, so the bound and newly shed circulation take
+        it up and Kelvin still holds exactly (the free-sheet analogue of vortex surgery).
+        The history of Gamma(alpha) is shifted by the image it no longer induces
+        (`wake.absorbed_history_offset`), so that d_t Gamma in the pressure (eq. (7),
+        eq:pressure) does not see the transfer as a jump.
+        Returns (indices, their circulations, Gamma history shift) or three None.
+        The circulations are zeroed for the step; `_restore` undoes that if it fails.
+        """
+        ratio, nw = self.num.absorb, self.nw
+        if ratio <= 0.0 or nw == 0:
+            return None, None, None
+        n = absorbed_elements(self.zw, self.gw, nw, Zm, ratio, self._pdist, self._pwhere,
+                              self._pidx)
+        if n == 0:
+            return None, None, None
+        idx = self._pidx[:n].copy()
+        dGam = np.empty(self.m)
+        absorbed_history_offset(Zm, self._pwhere, self._pdist, np.sqrt(self.d2w[:nw]), self.gw,
+                                n, idx, dGam)
+        g = self.gw[idx].copy()
+        self.gw[idx] = 0.0
+        return idx, g, dGam
+
+    def _restore(self, idx, g):
+        if idx is not None:
+            self.gw[idx] = g
+
+    def _remove(self, idx):
+        """Drop the elements idx from the free sheet (keeping the order of the others)."""
+        keep = np.ones(self.nw, dtype=bool)
+        keep[idx] = False
+        n = int(keep.sum())
+        for name in ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw"):
+            a = getattr(self, name)
+            a[:n] = a[:self.nw][keep]
+        self.nw = n
+
+    def proximity(self):
+        """The free-sheet element nearest the membrane, trailing edge excluded (where the
+        sheet leaves the body): dict of its distance, the alpha of the nearest membrane
+        point, its shed time and its blob radius (NaN when no element qualifies)."""
+        nw, m = self.nw, self.m
+        out = dict(prox_dist=np.nan, prox_alpha=np.nan, prox_t_shed=np.nan, prox_radius=np.nan)
+        if nw == 0:
+            return out
+        dist, where = np.empty(nw), np.empty(nw)
+        membrane_proximity(self.zw, nw, self.Z1, dist, where)
+        body = where < m - 1
+        if not body.any():
+            return out
+        k = int(np.flatnonzero(body)[np.argmin(dist[body])])
+        d2 = np.empty(nw)
+        n = self.num
+        blob_radii(self.zw, nw, self.Z1[-1], n.delta, n.taper, self.r0w, d2)
+        j = min(int(where[k]), m - 2)
+        s = where[k] - j
+        out.update(prox_dist=float(dist[k]),
+                   prox_alpha=float((1 - s) * self.alpha[j] + s * self.alpha[j + 1]),
+                   prox_t_shed=float(self.tw[k]), prox_radius=float(np.sqrt(d2[k])))
+        return out
+
+    def fold(self):
+        """How close the membrane is to folding: the smallest tension T0 + R3 (ds/dalpha - 1)
+        (negative: compressed, which a membrane without bending rigidity cannot sustain) and
+        the largest turning angle between adjacent panels of the node polyline, with the
+        alpha of its node (pi: the membrane folds back on itself between two nodes)."""
+        T = self.T0 + self.R3 * (self.acc_sa - 1.0)
+        d = np.diff(self.Z1)
+        turn = np.abs(np.angle(d[1:] / d[:-1]))
+        j = int(np.argmax(turn))
+        return dict(tension_min=float(T.min()), turn_max=float(turn[j]),
+                    turn_alpha=float(self.alpha[j + 1]))
 
     def advance(self, H, depth=0):
         """Advance by H, splitting into halves on failure (at most max_halvings deep)."""
@@ -366,4 +476,5 @@ class Simulation:
                     gamma=self.q.copy(), lift=F.imag, drag=F.real, lift_noLES=F0.imag,
                     drag_noLES=F0.real, theta=float(np.angle(zte + 1.0)),
                     chord=float(abs(zte + 1.0)), gamma_bound=self.gamma_bound,
-                    n_wake=self.nw)
+                    n_wake=self.nw, n_absorbed=self.n_absorbed, **self.proximity(),
+                    **self.fold())

@@ -86,7 +86,7 @@ def wake_self_velocity(zw, gw, nw, d2, out):
 
 
 @jit
-def coarsen(zw, gw, uw, uw_prev, r0, nw, z_te, dmin, eps):
+def coarsen(zw, gw, uw, uw_prev, r0, tw, nw, z_te, dmin, eps):
     """Merge adjacent elements far from the trailing edge.
 
     Elements k, k+1 (adjacent in shedding order, the newest never) merge when both lie
@@ -97,7 +97,8 @@ def coarsen(zw, gw, uw, uw_prev, r0, nw, z_te, dmin, eps):
     (the tiny, sign-alternating elements shed in near-steady flow) go to the
     |Gamma|-weighted centroid; the first moment then changes by 2ab(z_1 - z_2)/(a + b)
     (a, b the two |Gamma|), whose modulus is returned summed as `dipole_lost`.
-    Velocities are averaged with the same weights; the radius floor r0 is the larger one.
+    Velocities are averaged with the same weights; the radius floor r0 is the larger one
+    and the shed time tw the earlier one.
     Returns (new nw, number of merges, dipole_lost).
     """
     if nw < 3:
@@ -127,6 +128,7 @@ def coarsen(zw, gw, uw, uw_prev, r0, nw, z_te, dmin, eps):
                 uw[out] = wa * uw[k] + wb * uw[k + 1]
                 uw_prev[out] = wa * uw_prev[k] + wb * uw_prev[k + 1]
                 r0[out] = max(r0[k], r0[k + 1])
+                tw[out] = min(tw[k], tw[k + 1])
                 gw[out] = ga + gb
                 nmerge += 1
                 out += 1
@@ -137,6 +139,86 @@ def coarsen(zw, gw, uw, uw_prev, r0, nw, z_te, dmin, eps):
         uw[out] = uw[k]
         uw_prev[out] = uw_prev[k]
         r0[out] = r0[k]
+        tw[out] = tw[k]
         out += 1
         k += 1
     return out, nmerge, dipole_lost
+
+
+@jit
+def membrane_proximity(zw, nw, Z, dist, where):
+    """Distance of each free-sheet element to the membrane.
+
+    For k < nw: dist[k] is the distance from zw[k] to the polyline through the nodes Z, and
+    where[k] = j + s (0 <= s <= 1) locates the nearest point on it, between nodes j and j + 1
+    in node-index units: 0 is the leading edge, Z.size - 1 the trailing edge.
+    """
+    m = Z.size
+    for k in range(nw):
+        zr = zw[k].real
+        zi = zw[k].imag
+        best = np.inf
+        bw = 0.0
+        for j in range(m - 1):
+            ar = Z[j].real
+            ai = Z[j].imag
+            dr = Z[j + 1].real - ar
+            di = Z[j + 1].imag - ai
+            L2 = dr * dr + di * di
+            s = ((zr - ar) * dr + (zi - ai) * di) / L2 if L2 > 0.0 else 0.0
+            s = min(max(s, 0.0), 1.0)
+            er = zr - ar - s * dr
+            ei = zi - ai - s * di
+            e2 = er * er + ei * ei
+            if e2 < best:
+                best = e2
+                bw = j + s
+        dist[k] = np.sqrt(best)
+        where[k] = bw
+
+
+@jit
+def absorbed_elements(zw, gw, nw, Z, ratio, dist, where, out):
+    """Elements that have come back against the membrane: nearest point not the trailing
+    edge (where the sheet leaves the body) and distance below `ratio` times the length of
+    the nearest membrane panel. Writes their indices into out; returns how many."""
+    membrane_proximity(zw, nw, Z, dist, where)
+    m = Z.size
+    n = 0
+    for k in range(nw):
+        w = where[k]
+        if w >= m - 1 or gw[k] == 0.0:
+            continue
+        j = min(int(w), m - 2)
+        if dist[k] < ratio * abs(Z[j + 1] - Z[j]):
+            out[n] = k
+            n += 1
+    return n
+
+
+@jit
+def absorbed_history_offset(Z, where, dist, radius, gamma, n, idx, out):
+    """Change of Gamma(alpha_j) = int_-1^alpha_j g when the elements idx[:n] join the bound sheet.
+
+    An element of circulation G at distance d from a straight wall induces there the image
+    sheet of circulation -G spread as a Cauchy profile of width d about the nearest point;
+    once the element is part of the sheet that image is gone, so Gamma(alpha) downstream of
+    the nearest point rises by G: out_j = sum G (atan((s_j - s*) / d_eff) + atan(s* / d_eff)) / pi,
+    s_j the arc length of node j from the leading edge, s* that of the nearest point and
+    d_eff^2 = d^2 + radius^2 (zero at the leading edge, where Gamma is zero by definition).
+    """
+    m = Z.size
+    arc = np.empty(m)
+    arc[0] = 0.0
+    for j in range(1, m):
+        arc[j] = arc[j - 1] + abs(Z[j] - Z[j - 1])
+    for j in range(m):
+        out[j] = 0.0
+    for i in range(n):
+        k = idx[i]
+        w = where[k]
+        j0 = min(int(w), m - 2)
+        s0 = arc[j0] + (w - j0) * (arc[j0 + 1] - arc[j0])
+        de = np.sqrt(dist[k] * dist[k] + radius[k] * radius[k])
+        for j in range(m):
+            out[j] += gamma[k] * (np.arctan((arc[j] - s0) / de) + np.arctan(s0 / de)) / np.pi

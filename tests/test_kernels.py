@@ -3,7 +3,8 @@ import numpy as np
 
 from solver import chebyshev as ch
 from solver.bound_sheet import remainder_matrix, sheet_velocity_at
-from solver.wake import coarsen, wake_self_velocity, wake_velocity_at
+from solver.wake import (absorbed_elements, absorbed_history_offset, coarsen,
+                         membrane_proximity, wake_self_velocity, wake_velocity_at)
 
 
 def test_blob_velocities_match_numpy(rng):
@@ -77,7 +78,7 @@ def test_coarsening_same_sign_conserves_first_moment_exactly(rng):
     gw = rng.uniform(0.1, 1.0, size=n)
     uw = rng.normal(size=n) + 1j * rng.normal(size=n)
     G0, M0 = gw.sum(), (gw * zw).sum()
-    nw, nmerge, lost = coarsen(zw, gw, uw, uw.copy(), np.zeros(n), n, 1.0 + 0j, 0.5, 0.05)
+    nw, nmerge, lost = coarsen(zw, gw, uw, uw.copy(), np.zeros(n), np.zeros(n), n, 1.0 + 0j, 0.5, 0.05)
     assert nmerge > 0 and lost == 0.0
     assert abs(gw[:nw].sum() - G0) < 1e-12
     assert abs((gw[:nw] * zw[:nw]).sum() - M0) < 1e-11
@@ -92,7 +93,7 @@ def test_coarsening_conserves_circulation_and_first_moment(rng):
     up = uw.copy()
     G0, M0 = gw.sum(), (gw * zw).sum()
     z_newest, g_newest = zw[-1], gw[-1]
-    nw, nmerge, lost = coarsen(zw, gw, uw, up, np.zeros(n), n, 1.0 + 0j, 0.5, 0.05)
+    nw, nmerge, lost = coarsen(zw, gw, uw, up, np.zeros(n), np.zeros(n), n, 1.0 + 0j, 0.5, 0.05)
     assert nmerge > 0 and nw == n - nmerge
     assert abs(gw[:nw].sum() - G0) < 1e-12
     # the first moment changes only through opposite-sign merges, by at most `lost`
@@ -100,3 +101,64 @@ def test_coarsening_conserves_circulation_and_first_moment(rng):
     assert lost > 0          # the sign changes at every 25 elements give some
     # the newest element (at the trailing edge) is never merged
     assert zw[nw - 1] == z_newest and gw[nw - 1] == g_newest
+
+
+def _nearest_on_polyline(z, Z):
+    """Brute force: the nearest point of the node polyline, sampled finely on each panel."""
+    s = np.linspace(0.0, 1.0, 20001)
+    best = (np.inf, 0.0)
+    for j in range(Z.size - 1):
+        p = Z[j] + s * (Z[j + 1] - Z[j])
+        d = np.abs(z - p)
+        i = int(np.argmin(d))
+        if d[i] < best[0]:
+            best = (d[i], j + s[i])
+    return best
+
+
+def test_membrane_proximity_matches_brute_force(rng):
+    m = 13
+    a = ch.nodes(m)
+    Z = a + 0.3j * (1 - a**2)
+    zw = rng.uniform(-1.3, 1.5, size=9) + 1j * rng.uniform(-0.2, 0.6, size=9)
+    dist, where = np.empty(9), np.empty(9)
+    membrane_proximity(zw, 9, Z, dist, where)
+    for k in range(9):
+        d, w = _nearest_on_polyline(zw[k], Z)
+        assert abs(dist[k] - d) < 1e-8
+        assert abs(where[k] - w) < 1e-3
+
+
+def test_absorbed_elements_skips_the_trailing_edge_and_far_elements():
+    m = 17
+    a = ch.nodes(m)
+    Z = a.astype(complex)                   # flat plate on [-1, 1]
+    panel = a[9] - a[8]
+    zw = np.array([0.5 * (a[8] + a[9]) + 0.2j * panel,     # beside mid-chord: absorbed
+                   0.5 * (a[8] + a[9]) + 0.8j * panel,     # farther than 0.5 panels: kept
+                   1.0 + 1e-4 + 0j,                        # just behind the trailing edge: kept
+                   -1.0 - 1e-4 + 1e-5j])                   # at the leading edge: absorbed
+    gw = np.array([0.1, 0.2, 0.3, 0.4])
+    dist, where, idx = np.empty(4), np.empty(4), np.zeros(4, dtype=np.int64)
+    n = absorbed_elements(zw, gw, 4, Z, 0.5, dist, where, idx)
+    assert sorted(idx[:n].tolist()) == [0, 3]
+    assert absorbed_elements(zw, gw, 4, Z, 0.0, dist, where, idx) == 0
+
+
+def test_absorbed_history_offset_is_the_image_step():
+    """Gamma(alpha) rises by the element's circulation across its nearest point, over a
+    width of its distance; zero at the leading edge."""
+    m = 65
+    a = ch.nodes(m)
+    Z = a.astype(complex)
+    zw = np.array([0.1 + 1e-3j])
+    dist, where = np.empty(1), np.empty(1)
+    membrane_proximity(zw, 1, Z, dist, where)
+    out = np.empty(m)
+    absorbed_history_offset(Z, where, dist, np.zeros(1), np.array([0.7]), 1,
+                            np.array([0]), out)
+    assert out[0] == 0.0
+    arc = a + 1.0
+    ref = 0.7 * (np.arctan((arc - 1.1) / 1e-3) + np.arctan(1.1 / 1e-3)) / np.pi
+    assert np.allclose(out, ref, atol=1e-12)
+    assert abs(out[a < 0.0].max()) < 0.7 * 0.01 and abs(out[a > 0.2].min() - 0.7) < 0.7 * 0.01

@@ -26,7 +26,8 @@ FLAGS = {"--m": "m", "--dt": "dt", "--delta": "delta", "--delta0": "delta0", "--
          "--checkpoint-every": "checkpoint_every", "--R1": "R1", "--R3": "R3", "--T0": "T0",
          "--A": "A", "--bump": "bump", "--tf": "t_f", "--tack-time": "tack_time",
          "--xi": "xi", "--sigma": "sigma", "--chord": "chord", "--ti": "t_i",
-         "--rtol": "rtol", "--atol": "atol", "--dt-max": "dt_max", "--dt-min": "dt_min"}
+         "--rtol": "rtol", "--atol": "atol", "--dt-max": "dt_max", "--dt-min": "dt_min",
+         "--absorb": "absorb", "--wake-save-dt": "wake_save_dt"}
 
 
 def _probes(rng, extra=()):
@@ -89,6 +90,7 @@ def test_schema_numerics_bounds_are_the_table():
     props = SCHEMA["properties"]["numerics"]["properties"]
     assert props.pop("shedding")["enum"] == list(SHEDDING)
     assert props.pop("fixed_step")["type"] == "boolean"
+    assert props.pop("wrinkling")["type"] == "boolean"
     assert set(props) <= set(NUMERICS)
     for key, spec in props.items():
         bounds = {k: v for k, v in spec.items() if k not in ("description", "default")}
@@ -96,7 +98,7 @@ def test_schema_numerics_bounds_are_the_table():
 
 
 @pytest.mark.parametrize("key", sorted(SCHEMA["properties"]["numerics"]["properties"].keys()
-                                       - {"shedding", "fixed_step"}))
+                                       - {"shedding", "fixed_step", "wrinkling"}))
 def test_config_accepts_exactly_the_numerics_range(key):
     rng = NUMERICS[key]
     for v in _probes(rng):

@@ -59,7 +59,7 @@ def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
         a.advance(num.dt)
     path = tmp_path / "c.npz"
     ckpt.save(path, a, [a.frame() | {"wall_time": 0.0}], 120, {"x": 1})
-    meta, n, state, frames = ckpt.load(path)
+    meta, n, state, frames, _ = ckpt.load(path)
     assert meta == {"x": 1} and n == 120 and len(frames) == 1
     b = fresh()
     b.set_state(state)

@@ -47,7 +47,9 @@ def numerics_tag(numerics, steady, tack):
             f"_save{fmt(numerics['save_dt'])}_steadytf{tf_steady}_bump{fmt(steady['bump'])}"
             f"_ti{fmt(tack['t_i'])}_tf{fmt(tack['t_f'])}"
             + ("" if numerics.get("shedding", "point") == "point"
-               else f"_shed{numerics['shedding']}_delta0={fmt(numerics['delta0'])}"))
+               else f"_shed{numerics['shedding']}_delta0={fmt(numerics['delta0'])}")
+            + ("" if not numerics.get("absorb", 0.0) else f"_absorb{fmt(numerics['absorb'])}")
+            + ("_wrinkling" if numerics.get("wrinkling", False) else ""))
 
 
 def steady_spec(spec, R1):

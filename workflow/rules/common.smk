@@ -219,7 +219,7 @@ def numerics_args():
     args = []
     for k, v in fm.numerics_kwargs(config["numerics"]).items():
         flag = f"--{k.replace('_', '-')}"
-        if k == "fixed_step":
+        if k in ("fixed_step", "wrinkling"):
             args.append(flag)
         else:
             args.append(f"{flag} {v if isinstance(v, str) else rs.fmt(v)}")

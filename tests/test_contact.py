@@ -1,0 +1,121 @@
+"""The free sheet against the membrane: the proximity and fold records, the absorption of an
+element that comes back against the membrane, and the failure classification."""
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from solver.api import simulate_steady
+from solver.diagnostics import FOLD_TURN, failure_mechanism
+from solver.kinematics import Tack
+from solver.numerics import Numerics
+from solver.simulation import Simulation
+
+NUM = Numerics(m=17, dt=0.02, save_dt=0.2, fixed_step=True)
+
+
+@pytest.fixture(scope="module")
+def steady_shape():
+    res = simulate_steady(10.0, 1.0, 10.0, tf=20.0, numerics=NUM, progress=False)
+    return res.series["x"][-1] + 1j * res.series["y"][-1]
+
+
+def _sim(Z0, num, t_i=100.0):
+    """A membrane held at its steady angle (the tack starts after the test ends)."""
+    sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, t_i=t_i), num, Z0)
+    sim.add_starting_vortex(1.0 + 1e4)
+    return sim
+
+
+def _plant(sim, j, side, panels, G, t_shed=-1.0):
+    """An element of circulation G beside the middle of panel j, `panels` panel lengths off
+    it; the starting vortex takes -G, so that the total circulation stays zero."""
+    a, b = sim.Z1[j], sim.Z1[j + 1]
+    n = 1j * (b - a) / abs(b - a)
+    k = sim.nw
+    sim.zw[k] = 0.5 * (a + b) + side * panels * abs(b - a) * n
+    sim.gw[k], sim.r0w[k], sim.tw[k] = G, 0.001, t_shed
+    sim.gw[0] -= G
+    sim.nw += 1
+    return k
+
+
+def test_proximity_record_names_the_planted_element(steady_shape):
+    sim = _sim(steady_shape, NUM)
+    assert math.isnan(sim.proximity()["prox_dist"])       # the sheet is far downstream
+    j = 8
+    k = _plant(sim, j, 1, 0.3, 0.2, t_shed=-3.5)
+    rec = sim.proximity()
+    panel = abs(sim.Z1[j + 1] - sim.Z1[j])
+    assert abs(rec["prox_dist"] - 0.3 * panel) < 1e-12
+    mid = 0.5 * (sim.alpha[j] + sim.alpha[j + 1])
+    assert abs(rec["prox_alpha"] - mid) < 1e-9
+    assert rec["prox_t_shed"] == -3.5
+    # blob radius: the floor and the taper by the distance to the trailing edge
+    d = abs(sim.zw[k] - sim.Z1[-1])
+    ref = math.sqrt(1e-6 + 0.04 * (1 - math.exp(-(d / 2.0) ** 2)))
+    assert abs(rec["prox_radius"] - ref) < 1e-12
+
+
+def test_fold_record_of_a_kinked_polyline(steady_shape):
+    sim = _sim(steady_shape, NUM)
+    f = sim.fold()
+    assert f["turn_max"] < 0.5 and f["tension_min"] > 0
+    sim.Z1[5] = sim.Z1[4] + 2.0 * (sim.Z1[4] - sim.Z1[5])   # node 5 folded back past node 4
+    f = sim.fold()
+    assert f["turn_max"] > FOLD_TURN and f["turn_alpha"] in (sim.alpha[4], sim.alpha[5])
+
+
+@pytest.mark.parametrize("G, side", [(0.5, 1), (-0.5, -1), (2.0, 1)])
+def test_an_element_against_the_membrane_joins_the_bound_sheet(steady_shape, G, side):
+    """Absorbed at the first step, its circulation taken up by the body and the newly shed
+    vorticity: Kelvin to round-off at every step, and the run goes on."""
+    num = replace(NUM, absorb=0.5)
+    sim = _sim(steady_shape, num)
+    _plant(sim, 13, side, 0.1, G)
+    n0 = sim.nw
+    for _ in range(100):
+        sim.advance(num.dt)
+        assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
+    assert sim.n_absorbed >= 1 and sim.gamma_absorbed >= abs(G) - 1e-15
+    assert np.all(np.isfinite(sim.Z1))
+    assert n0 > 0 and np.all(sim.gw[:sim.nw] != G)
+
+
+def test_absorption_changes_nothing_where_nothing_comes_close(steady_shape):
+    """A tack whose free sheet stays clear of the membrane is bitwise the same with and
+    without the absorption rule."""
+    runs = []
+    for absorb in (0.0, 0.5):
+        sim = _sim(steady_shape, replace(NUM, absorb=absorb), t_i=0.5)
+        for _ in range(150):
+            sim.advance(NUM.dt)
+        assert sim.n_absorbed == 0
+        runs.append((sim.Z1.copy(), sim.q.copy(), sim.zw[:sim.nw].copy(), sim.gw[:sim.nw].copy()))
+    for a, b in zip(*runs):
+        assert np.array_equal(a, b)
+
+
+def _series(turn, prox, t=None, alpha=None):
+    m = 9
+    alpha = np.linspace(-1, 1, m) if alpha is None else alpha
+    n = len(turn)
+    t = np.arange(n, dtype=float) if t is None else t
+    x = np.tile(alpha, (n, 1))
+    return dict(t=t, turn_max=np.asarray(turn, float), turn_alpha=np.full(n, -0.99),
+                prox_dist=np.asarray(prox, float), prox_alpha=np.zeros(n), x=x,
+                y=np.zeros_like(x)), alpha
+
+
+def test_failure_mechanism_takes_the_first_event():
+    S, a = _series([0.1, 0.2, 2.0, 3.0], [np.nan, np.nan, np.nan, 1e-4])
+    assert failure_mechanism(S, a, window=10) == ("fold, leading edge", 2.0)
+    S, a = _series([0.1, 0.2, 2.0, 3.0], [np.nan, 1e-3, np.nan, 1e-4])
+    assert failure_mechanism(S, a, window=10) == ("sheet contact", 1.0)
+    S, a = _series([0.1, 0.2], [np.nan, 0.2])          # farther than half a panel (0.25)
+    assert failure_mechanism(S, a, "runaway stretch or non-finite state", 10) == (
+        "runaway stretch", 1.0)
+    mech, t = failure_mechanism(S, a, "Newton did not converge", 10)
+    assert mech == "unclassified" and math.isnan(t)
+    assert failure_mechanism({"t": np.zeros(1)}, a)[0] == ""
