@@ -91,3 +91,7 @@ PARAMETERS = {
     "t_f": POSITIVE,
     "checkpoint_every": POSITIVE,
 }
+
+#: The parameters of one tack run, in this order: its result path, runs.csv's columns, the
+#: flip maps and the figures' labels (the sweep varies the first six, tables.groups.SWEEP_KEYS).
+TACK_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")

@@ -20,8 +20,12 @@ import numpy as np
 import pandas as pd
 
 from ..diagnostics import T_MIN_USABLE as T_MIN
+from ..ranges import TACK_KEYS
 from .frame import column
 
+#: The parameters the sweep varies (fig. 8, Table I): a tack's own, without the overshoot
+#: sigma and the slack chord.
+SWEEP_KEYS = tuple(k for k in TACK_KEYS if k not in ("sigma", "chord"))
 Y_SPLIT = 0.1
 LETTERS = "ABCDEFGHIJ"
 FAMILIES = {"A": (10, 5, 0.01), "B": (10, 5, 0.1), "C": (10, 5, 1.0), "D": (10, 10, 0.01),
