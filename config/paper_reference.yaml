@@ -1,10 +1,11 @@
 # The paper's numbers (Mavroyiakoumou & Alben, "Sail dynamics during tacking maneuvers"),
 # read by solver/tables/table1.py and solver/tables/paper_check.py. No paper number lives in code.
 # Each claim: id, where (section / figure / table of the paper), text (the paper's words),
-# paper (its value), check (the function of solver/tables/paper_check.py that computes ours),
-# compare (how ours and theirs are judged: exact, abs:<tol>, rel:<tol>, le:<bound>,
-# ge:<bound>, true), and optional args passed to the check (the paper's own thresholds
-# and the run filters a claim is about).
+# paper (its value), check (a name of solver.tables.paper_check.CHECKS, the function that
+# computes ours), compare (how ours and theirs are judged: exact, true, or one of
+# {abs: <tol>}, {rel: <tol>}, {le: <bound>}, {ge: <bound>}), and optional args passed to
+# the check (the paper's own thresholds and the run filters a claim is about).
+# Schema: workflow/schemas/paper_reference.schema.yaml (checked whenever the file is read).
 
 table1:
   # Table I: mean(y_dist) (a, c) and percentage of cases in groups I and J (b, d),
@@ -48,20 +49,20 @@ claims:
     paper: 64
     check: n_failed_before
     args: {t: 150}
-    compare: abs:10
+    compare: {abs: 10}
   - id: failed_where
     where: "sec. 4"
     text: "This mostly occurred at large R1 (10^2) with small Delta t (10) and small xi (-0.2 and 0)"
     paper: "> 0.5 of the failures at R1 = 100, Delta t = 10, xi <= 0"
     check: failed_fraction
     args: {t: 150, R1: 100, tack_time: 10, xi_max: 0}
-    compare: ge:0.5
+    compare: {ge: 0.5}
   - id: n_analysed
     where: "sec. 4"
     text: "We analyze only the remaining 476 cases"
     paper: 476
     check: n_usable
-    compare: abs:10
+    compare: {abs: 10}
   - id: all_reached_440
     where: "sec. 4"
     text: "all of these ran for t >= 440"
@@ -74,38 +75,38 @@ claims:
     text: "the 299 cases that flipped, i.e. the cases in groups I and J"
     paper: 299
     check: n_flipped
-    compare: abs:15
+    compare: {abs: 15}
   - id: faster_smaller_A
     where: "sec. 6.1"
     text: "10 out of the 299 cases that flipped ... give shorter flip times with smaller A"
     paper: 10
     check: n_faster_smaller_A
-    compare: abs:5
+    compare: {abs: 5}
   - id: slower_small_dt
     where: "sec. 6.2"
     text: "exceptions of larger flip times with Delta t = 10 ... 14 of the 299 cases that flipped"
     paper: 14
     check: n_slower_dt10
-    compare: abs:5
+    compare: {abs: 5}
   - id: flip_dt10_not_dt80
     where: "sec. 6.2"
     text: "In 11 cases ... the membrane flipped with Delta t = 10 but not with Delta t = 80"
     paper: 11
     check: n_flip_dt10_not_dt80
-    compare: abs:4
+    compare: {abs: 4}
   - id: flip_dt80_not_dt10
     where: "sec. 6.2"
     text: "One case (R1 = 10^2) flipped with Delta t = 80 but with Delta t = 10 it instead oscillated"
     paper: 1
     check: n_flip_dt80_not_dt10
-    compare: abs:2
+    compare: {abs: 2}
   - id: A20_always_flips
     where: "sec. 4, table I, conclusions"
     text: "Membranes with A = 20 deg always flipped"
     paper: 100.0
     check: pct_flipped_at
     args: {A: 20}
-    compare: abs:0.01
+    compare: {abs: 0.01}
   - id: group_split
     where: "sec. 4, table I"
     text: "the second group ... has mean(y_dist) ~ 0.4-2.7 and only 0-15% of the membranes flipping"
@@ -131,13 +132,13 @@ claims:
     paper: 1.7
     check: T0_threshold
     args: {ydefl_zero: 1.0e-3}
-    compare: abs:0.15
+    compare: {abs: 0.15}
   - id: steady_drag_zero
     where: "sec. 3 (D'Alembert)"
     text: "The numerically computed drag force ... is approximately zero"
     paper: 0.0
     check: max_steady_drag_ratio
-    compare: le:0.02
+    compare: {le: 0.02}
   - id: les_grows_with_A
     where: "sec. 3, fig. 6"
     text: "the contribution from the leading-edge suction component is larger at larger angles of attack"

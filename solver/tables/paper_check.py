@@ -1,22 +1,25 @@
 """results/paper_check.md: every quantitative statement of the paper our tables can test.
 
 The statements, the paper's values and the rule that judges each one come from
-config/paper_reference.yaml (`claims`, plus the 36 cells of Table I); what we compute lives
-here, one small function per kind of claim (the `check` names of the YAML), each taking
-the tables (runs.csv, steady.csv, table1.csv as DataFrames) and the claim's `args`.
-A claim whose data are missing (e.g. the quick preset's short runs never reach t = 150)
-is reported as 'untested', not as agreement.
+config/paper_reference.yaml (`claims`, plus the 36 cells of Table I; its schema is
+workflow/schemas/paper_reference.schema.yaml); what we compute lives here, one small
+function per kind of claim, each taking the tables (runs.csv, steady.csv, table1.csv as
+DataFrames) and the claim's `args`. A claim's `check` names one of `CHECKS` and its
+`compare` one of `RULES`. A claim whose data are missing (e.g. the quick preset's short
+runs never reach t = 150) is reported as 'untested', not as agreement.
 """
+import inspect
 import math
+import numbers
 
 import numpy as np
 
 from ..files import atomic_path
+from ..ranges import TACK_KEYS
 from . import groups, table1
 from .frame import column, read_table
 
 TIMES = ("t1", "t2", "t3")
-DYN_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi")
 
 
 # --- helpers ---------------------------------------------------------------------------
@@ -38,7 +41,7 @@ def _with_groups(df):
 
 def _pairs(df, vary):
     """Rows of df joined with the rows that differ only in `vary` (suffixes _a, _b)."""
-    keys = [k for k in DYN_KEYS if k != vary and k in df.columns]
+    keys = [k for k in groups.SWEEP_KEYS if k != vary and k in df.columns]
     d = df.copy()
     for k in keys:
         d[k] = column(d, k).round(8)
@@ -85,49 +88,38 @@ def n_flipped(tabs):
     return _none_if_empty(df, int(_with_groups(df)["flipped_IJ"].sum()))
 
 
-def _faster_count(df, vary, b_pred):
-    """Flipped runs 'a' that are faster (by at least one flip-time measure) than a flipped
-    partner 'b' differing only in `vary`, with b_pred(b, a) selecting the partners."""
+def _n_sooner(tabs, vary, pick, sooner=True):
+    """Flipped usable runs 'a' that flip sooner (sooner=False: later) than a flipped partner
+    'b' by at least one of t1, t2, t3; partners differ only in `vary`, pick(a, b) selects
+    them by their values of it. Each run 'a' counts once."""
+    df = _usable(tabs)
+    if len(df) == 0:
+        return None
     df = _with_groups(df)
     df = df[df["flipped_IJ"]]
     if len(df) == 0:
         return 0
     p = _pairs(df, vary)
-    p = p[b_pred(p[f"{vary}_b"], p[f"{vary}_a"])]
-    if len(p) == 0:
-        return 0
-    slower = np.zeros(len(p), dtype=bool)
+    p = p[pick(p[f"{vary}_a"], p[f"{vary}_b"])]
+    ahead = np.zeros(len(p), dtype=bool)
     for k in TIMES:
-        slower |= (column(p, f"{k}_b") > column(p, f"{k}_a"))
-    p = p[slower]
+        ta, tb = column(p, f"{k}_a"), column(p, f"{k}_b")
+        ahead |= (ta < tb) if sooner else (ta > tb)
+    p = p[ahead]
     return int(p.drop_duplicates(subset=[c for c in p.columns if c.endswith("_a")]).shape[0])
 
 
 def n_faster_smaller_A(tabs):
     """Flipped runs at a smaller A that flip faster (by >= 1 measure) than a flipped partner
     with the same other five parameters at a larger A (sec. 6.1)."""
-    df = _usable(tabs)
-    if len(df) == 0:
-        return None
-    return _faster_count(df, "A", lambda b, a: b > a)
+    return _n_sooner(tabs, "A", lambda a, b: a < b)
 
 
 def n_slower_dt10(tabs):
     """Flipped runs with tack_time 10 slower (by >= 1 measure) than their flipped tack_time
     80 partner (sec. 6.2)."""
-    df = _usable(tabs)
-    if len(df) == 0:
-        return None
-    df = _with_groups(df)
-    df = df[df["flipped_IJ"]]
-    if len(df) == 0:
-        return 0
-    p = _pairs(df, "tack_time")
-    p = p[np.isclose(p["tack_time_a"], 10) & np.isclose(p["tack_time_b"], 80)]
-    worse = np.zeros(len(p), dtype=bool)
-    for k in TIMES:
-        worse |= column(p, f"{k}_a") > column(p, f"{k}_b")
-    return int(worse.sum())
+    return _n_sooner(tabs, "tack_time", lambda a, b: np.isclose(a, 10) & np.isclose(b, 80),
+                     sooner=False)
 
 
 def _flip_a_not_b(tabs, a, b):
@@ -304,7 +296,7 @@ def _select(tabs, params):
         vals = np.atleast_1d(np.asarray(v, dtype=float))
         sel &= np.isclose(col[:, None], vals[None, :]).any(axis=1)
     d = df[sel]
-    keys = [k for k in DYN_KEYS + ("sigma", "chord") if k in d.columns]
+    keys = [k for k in TACK_KEYS if k in d.columns]
     return d.drop_duplicates(subset=keys)
 
 
@@ -343,28 +335,71 @@ def n_table1_agree(tabs):
     return int(sum(v == "agree" for v in vals))
 
 
+# --- the registry of checks (the `check` names of config/paper_reference.yaml) -----------
+
+CHECKS = {f.__name__: f for f in (
+    n_sweep, n_failed_before, failed_fraction, n_usable, n_usable_below, n_flipped,
+    n_faster_smaller_A, n_slower_dt10, n_flip_dt10_not_dt80, n_flip_dt80_not_dt10,
+    pct_flipped_at, table1_two_groups, table1_monotonicity_violations, n_initial_shapes,
+    T0_threshold, max_steady_drag_ratio, les_monotonicity_violations, lift_R3_order,
+    n_flipped_slack, n_not_flipped, n_flipped_where, fastest, flip_time_order,
+    n_table1_agree)}
+
+
 # --- judging and the report -----------------------------------------------------------------
+
+#: compare rule -> whether ours agrees with the paper's value: (ours, paper, number) ->
+#: bool. In the YAML a rule is a name (exact, true) or a one-key mapping {abs|rel|le|ge:
+#: number}, the tolerance or the bound.
+RULES = {
+    "exact": lambda ours, paper, _: ours == paper,
+    "true": lambda ours, paper, _: ours is True,
+    "abs": lambda ours, paper, tol: abs(float(ours) - float(paper)) <= tol,
+    "rel": lambda ours, paper, tol: abs(float(ours) - float(paper)) <= tol * abs(float(paper)),
+    "le": lambda ours, paper, bound: float(ours) <= bound,
+    "ge": lambda ours, paper, bound: float(ours) >= bound,
+}
+NAMED_RULES = ("exact", "true")     # the rules without a number
+
+
+def _rule(rule):
+    """(name, number or None) of a compare rule as written in the YAML; ValueError if it
+    is none of RULES."""
+    kind, arg = next(iter(rule.items())) if isinstance(rule, dict) and len(rule) == 1 else (rule, None)
+    number = isinstance(arg, numbers.Real) and not isinstance(arg, bool)
+    if not (isinstance(kind, str) and kind in RULES
+            and (number if kind not in NAMED_RULES else arg is None)):
+        raise ValueError(f"unknown compare rule {rule!r} (known: {', '.join(NAMED_RULES)}, "
+                         f"or {{{'|'.join(k for k in RULES if k not in NAMED_RULES)}: number}})")
+    return kind, (None if arg is None else float(arg))
+
+
+def rule_text(rule):
+    """A compare rule as the report writes it: exact, true, abs:0.15 ..."""
+    kind, arg = _rule(rule)
+    return kind if arg is None else f"{kind}:{arg:g}"
+
 
 def judge(ours, paper, rule):
     """'agree', 'differ' or 'untested' for one claim under its `compare` rule."""
+    kind, arg = _rule(rule)
     if ours is None or (isinstance(ours, float) and not math.isfinite(ours)):
         return "untested"
-    rule = str(rule)
-    kind, _, arg = rule.partition(":")
-    if kind == "true":
-        return "agree" if ours is True else "differ"
-    if kind == "exact":
-        return "agree" if ours == paper else "differ"
-    x = float(ours)
-    if kind == "abs":
-        return "agree" if abs(x - float(paper)) <= float(arg) else "differ"
-    if kind == "rel":
-        return "agree" if abs(x - float(paper)) <= float(arg) * abs(float(paper)) else "differ"
-    if kind == "le":
-        return "agree" if x <= float(arg) else "differ"
-    if kind == "ge":
-        return "agree" if x >= float(arg) else "differ"
-    raise ValueError(f"unknown compare rule {rule!r}")
+    return "agree" if RULES[kind](ours, paper, arg) else "differ"
+
+
+def claim_check(claim):
+    """The function of `CHECKS` that a claim names, its `args` checked against its signature;
+    ValueError naming the claim otherwise."""
+    fn = CHECKS.get(claim["check"])
+    if fn is None:
+        raise ValueError(f"claim {claim['id']!r}: unknown check {claim['check']!r} "
+                         f"(known: {', '.join(sorted(CHECKS))})")
+    try:
+        inspect.signature(fn).bind(None, **(claim.get("args") or {}))
+    except TypeError as exc:
+        raise ValueError(f"claim {claim['id']!r}: args of check {claim['check']!r}: {exc}") from None
+    return fn
 
 
 def _fmt(v):
@@ -380,12 +415,15 @@ def evaluate(tables, reference=table1.REFERENCE):
     ref = table1.load_reference(reference)
     tabs = {k: read_table((tables or {}).get(k)) for k in ("runs", "steady", "table1")}
     rows = []
-    for c in ref["claims"]:
-        fn = globals()[c["check"]]
+    try:
+        checks = [claim_check(c) for c in ref["claims"]]     # every claim, before any is run
+    except ValueError as exc:
+        raise ValueError(f"{reference}: {exc}") from None
+    for c, fn in zip(ref["claims"], checks):
         ours = fn(tabs, **(c.get("args") or {}))
         rows.append(dict(id=c["id"], where=c["where"], text=c["text"], paper=c["paper"],
                          ours=ours, verdict=judge(ours, c["paper"], c["compare"]),
-                         rule=c["compare"]))
+                         rule=rule_text(c["compare"])))
     t = tabs["table1"]
     if t.empty or "paper_mean_y_dist" not in t.columns:
         t = table1.with_reference(table1.compute(tabs["runs"]), ref)

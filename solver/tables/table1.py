@@ -10,6 +10,7 @@ and table1.tex (the four sub-tables of the paper with ours beside theirs).
 import math
 from pathlib import Path
 
+import jsonschema
 import numpy as np
 import pandas as pd
 import yaml
@@ -19,14 +20,41 @@ from . import groups as _groups
 from .frame import column, read_table
 
 REFERENCE = Path(__file__).resolve().parents[2] / "config" / "paper_reference.yaml"
+REFERENCE_SCHEMA = (Path(__file__).resolve().parents[2] / "workflow" / "schemas"
+                    / "paper_reference.schema.yaml")
 R3S = (10, 100)
 T0S = (1.0, 0.1, 0.01)  # rows top to bottom, as in the paper
 AS = (5, 10, 20)
 
 
+def _entry(ref, where):
+    """An entry of the reference file by its path, a claim by its id: claims[3] (n_analysed)."""
+    out, node = "", ref
+    for k in where:
+        name = f"{out}[{k}]" if isinstance(k, int) and isinstance(node, list) else f"{out}.{k}"
+        node = node[k]
+        if isinstance(node, dict) and isinstance(node.get("id"), str):
+            name += f" ({node['id']})"
+        out = name
+    return out.lstrip(".") or "the whole file"
+
+
 def load_reference(path=REFERENCE):
+    """The paper's numbers, checked against REFERENCE_SCHEMA: ValueError naming the bad
+    entry (a claim by its id) otherwise."""
     with open(path) as f:
-        return yaml.safe_load(f)
+        ref = yaml.safe_load(f)
+    with open(REFERENCE_SCHEMA) as f:
+        schema = yaml.safe_load(f)
+    err = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(schema).iter_errors(ref))
+    if err is not None:
+        raise ValueError(f"{path}: {_entry(ref, err.absolute_path)}: {err.message} "
+                         f"(schema: {REFERENCE_SCHEMA.name})")
+    ids = [c["id"] for c in ref["claims"]]
+    twice = sorted({i for i in ids if ids.count(i) > 1})
+    if twice:
+        raise ValueError(f"{path}: claims: id {twice[0]!r} is used twice")
+    return ref
 
 
 def _ref_cell(tab, R3, T0, A):
