@@ -25,11 +25,12 @@ from figures._common import settled_flip  # noqa: E402
 from figures.style import FLIP_MARKS  # noqa: E402
 from solver import diagnostics as dg  # noqa: E402
 from solver.io import load  # noqa: E402
+from solver.ranges import TACK_KEYS  # noqa: E402
+from solver.tables.groups import SWEEP_KEYS  # noqa: E402
 from solver.tables.frame import read_table  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CLASSES = (dg.FLIPPED, dg.NOT_FLIPPED, dg.INDETERMINATE)
-SPEC_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
 
 
 def sweep_summaries(results):
@@ -62,7 +63,7 @@ def fig07_rows(runs):
     for panel, specs in spec.items():
         want = {"sigma": 0.0, "chord": 2.0, **specs[0]}
         hit = [s for _, s in runs
-               if all(math.isclose(float(s.get(k, math.nan)), float(want[k])) for k in SPEC_KEYS)]
+               if all(math.isclose(float(s.get(k, math.nan)), float(want[k])) for k in TACK_KEYS)]
         rows.append((panel, want, hit[0] if hit else None))
     return rows
 
@@ -188,14 +189,14 @@ def main():
     fig07 = fig07_rows(runs)
     for panel, p, s in fig07:
         if s is None:
-            lines.append(f"| ({panel}) | " + " | ".join(f"{p[k]:g}" for k in SPEC_KEYS[:6])
+            lines.append(f"| ({panel}) | " + " | ".join(f"{p[k]:g}" for k in SWEEP_KEYS)
                          + " | not in the sweep | | | | |")
             continue
         o = s["oscillation"]
         mark = FLIP_MARKS.get(settled_flip(s["flip"], s["oscillating"]), "")
         if s["status"] == "failed":
             mark += f", failed at t = {s['t_reached']:.4g} ({s.get('status_reason') or '?'})"
-        lines.append(f"| ({panel}) | " + " | ".join(f"{p[k]:g}" for k in SPEC_KEYS[:6])
+        lines.append(f"| ({panel}) | " + " | ".join(f"{p[k]:g}" for k in SWEEP_KEYS)
                      + f" | {s['status']}, {s['t_reached']:.4g} | {s['flip']} "
                      f"| {'–' if o is None else f'{o:.3g}'} | {s['oscillating']} | {mark} |")
     text = "\n".join(lines)

@@ -17,11 +17,12 @@ import numpy as np
 
 from solver import diagnostics
 from solver import io as sio
+from solver.ranges import TACK_KEYS
 from solver.tables.frame import column, read_table  # noqa: F401  (the figures' table access)
+from solver.tables.groups import SWEEP_KEYS
 
 log = logging.getLogger("figures")
 
-PARAM_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
 PARAM_LABELS = {"R1": "R_1", "R3": "R_3", "T0": "T_0", "A": "A", "tack_time": "\\Delta t",
                 "xi": "\\xi", "sigma": "\\sigma", "chord": "C"}
 
@@ -103,7 +104,7 @@ class Run:
     def summary(self):
         """`solver.diagnostics.summarize` of this run (NaNs where it cannot be computed)."""
         if self._summary is None:
-            self._summary = {k: self.attrs.get(k) for k in PARAM_KEYS if k in self.attrs}
+            self._summary = {k: self.attrs.get(k) for k in TACK_KEYS if k in self.attrs}
             self._summary.update(status=self.status, t_reached=self.attrs.get("t_reached"))
             if self.result is not None:
                 try:
@@ -179,7 +180,7 @@ class Run:
                 ti = float(t[moved[0] - 1])
         return ti, ti + (dt if np.isfinite(dt) else 0.0)
 
-    def label(self, keys=("R1", "R3", "T0", "A", "tack_time", "xi")):
+    def label(self, keys=SWEEP_KEYS):
         parts = []
         for k in keys:
             v = self.attrs.get(k)

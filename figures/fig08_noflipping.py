@@ -30,7 +30,6 @@ from . import _common, _draw, style
 BOTTOM = "ABCDFGH"
 OSCILLATING = "EI"
 GROUP_COLORS = dict(zip(_groups.LETTERS, plt.get_cmap("tab10")(np.arange(10))))
-MATCH_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi")
 
 
 def _rank_position(df_sorted, yd_sorted, run):
@@ -39,7 +38,7 @@ def _rank_position(df_sorted, yd_sorted, run):
         return None
     if len(df_sorted):
         sel = np.ones(len(df_sorted), dtype=bool)
-        for k in MATCH_KEYS:
+        for k in _groups.SWEEP_KEYS:
             v = run.param(k)
             if np.isfinite(v):
                 sel &= np.isclose(_common.column(df_sorted, k), v)

@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 
 from . import style
-from ._common import PARAM_KEYS, PARAM_LABELS, read_table
+from ._common import PARAM_LABELS, TACK_KEYS, read_table
 
 CURVE_COLORS = (style.BLUE_DARK, style.ORANGE, style.GREEN, style.MAGENTA, style.PURPLE,
                 style.CYAN, style.GOLD, style.RED)
@@ -32,7 +32,7 @@ RELEASE = "flipped->not_flipped"
 def _axes_keys(fmap, df):
     """(x, panels, curve keys): from `plot`, else the fixed parameters with several values."""
     vary = fmap["vary"]
-    multi = [k for k in PARAM_KEYS if k != vary and k in df and df[k].nunique() > 1]
+    multi = [k for k in TACK_KEYS if k != vary and k in df and df[k].nunique() > 1]
     plot = fmap.get("plot") or {}
     x = plot.get("x") or (multi[0] if multi else None)
     rest = [k for k in multi if k != x]

@@ -50,7 +50,7 @@ def make_movie(h5_path, mp4_path, max_frames=400, fps=25, dpi=100):
     axm.set_ylabel(r"$\alpha$")
     fig.colorbar(qm, ax=axm, fraction=0.04, pad=0.02, label=r"$y(\alpha,t)$")
     cursor = axm.axvline(run.t[0], color="k", lw=0.8)
-    fig.suptitle(run.label(("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")),
+    fig.suptitle(run.label(_common.TACK_KEYS),
                  fontsize=8)
     frames = np.unique(np.linspace(0, run.t.size - 1, min(max_frames, run.t.size)).astype(int))
     moving = (line, chord, cursor, title)

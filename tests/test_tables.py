@@ -131,3 +131,21 @@ def test_result_files_are_opened_read_only(tack_files, tmp_path):
     before = [os.stat(p).st_mtime_ns for p in tack_files]
     tables.write_runs_table(list(tack_files), tmp_path / "runs.csv")
     assert [os.stat(p).st_mtime_ns for p in tack_files] == before
+
+
+def test_the_tack_parameters_are_ranged_swept_and_labelled():
+    """ranges.TACK_KEYS, the one list of a tack's parameters: each has a range, the paper
+    preset's sweep grids list exactly SWEEP_KEYS, the run-spec defaults are among them, and
+    the figures have a label for each."""
+    import yaml
+
+    from figures._common import PARAM_LABELS
+    from solver import ranges
+    from solver.tables import groups
+    from workflow.lib import runspec
+
+    assert set(ranges.TACK_KEYS) <= set(ranges.PARAMETERS)
+    cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    assert [set(g) - {"name"} for g in cfg["sweeps"]] == [set(groups.SWEEP_KEYS)] * len(cfg["sweeps"])
+    assert set(runspec.TACK_DEFAULTS) == set(ranges.TACK_KEYS) - set(groups.SWEEP_KEYS)
+    assert set(PARAM_LABELS) == set(ranges.TACK_KEYS)

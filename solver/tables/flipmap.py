@@ -11,14 +11,13 @@ import pandas as pd
 
 from ..files import atomic_path
 from ..flipmap import FAILED, class_at, trial_class
-from .runs import TACK_PARAMS
+from ..ranges import TACK_KEYS
 
-PARAMS = TACK_PARAMS[:8]    # a tack's own parameters (R1 ... chord)
-TRANSITION_COLUMNS = (("map", "point", "vary") + PARAMS
+TRANSITION_COLUMNS = (("map", "point", "vary") + TACK_KEYS
                       + ("lo", "hi", "mid", "width", "tol", "within_tol", "reason", "direction",
                          "class_lo", "class_hi", "with_indeterminate", "with_oscillating",
                          "with_failed", "n_trials", "n_bisect", "t_f"))
-TRIAL_COLUMNS = (("map", "point", "vary", "value") + PARAMS
+TRIAL_COLUMNS = (("map", "point", "vary", "value") + TACK_KEYS
                  + ("t_f", "status", "t_reached", "y_dist", "flip", "oscillating", "class", "path"))
 
 
@@ -32,7 +31,7 @@ def load_points(paths):
 
 def _fixed(point):
     """The point's parameters, with NaN in the column of the varied one."""
-    return {k: point["params"].get(k, math.nan) for k in PARAMS} | {point["vary"]: math.nan}
+    return {k: point["params"].get(k, math.nan) for k in TACK_KEYS} | {point["vary"]: math.nan}
 
 
 def transitions_frame(points):
@@ -100,7 +99,7 @@ def sweep_consistency(transitions, trials, runs):
     rows = []
     for (name, point), tr in trials.groupby(["map", "point"], sort=False):
         vary = tr["vary"].iloc[0]
-        fixed = {k: tr[k].iloc[0] for k in PARAMS if k != vary}
+        fixed = {k: tr[k].iloc[0] for k in TACK_KEYS if k != vary}
         sel = transitions[(transitions["map"] == name) & (transitions["point"] == point)]
         brackets = [(r.lo, r.hi) for r in sel.itertuples() if r.direction != "none"]
         match = runs

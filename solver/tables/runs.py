@@ -11,10 +11,10 @@ import pandas as pd
 
 from ..files import atomic_path, plain
 from ..io import load
+from ..ranges import TACK_KEYS
 
 #: Parameter columns of runs.csv, in order (docs/hdf5.md attribute names).
-TACK_PARAMS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord", "t_i", "t_f",
-               "m", "dt", "delta", "save_dt")
+TACK_PARAMS = TACK_KEYS + ("t_i", "t_f", "m", "dt", "delta", "save_dt")
 #: Result columns of runs.csv (summary keys, docs/interfaces.md).
 TACK_RESULTS = ("status", "status_reason", "t_reached", "y_defl", "y_dist", "t1", "t2", "t3",
                 "flip", "oscillation", "oscillating", "lift", "drag", "lift_noLES", "drag_noLES",
@@ -80,7 +80,7 @@ def build_runs_table(paths, sets=None, summarize=summarize_file):
         r.update(_membership(labels))
         rows.append(r)
     df = pd.DataFrame(rows, columns=list(RUNS_COLUMNS))
-    return df.sort_values(list(TACK_PARAMS[:8]), kind="stable", ignore_index=True)
+    return df.sort_values(list(TACK_KEYS), kind="stable", ignore_index=True)
 
 
 def build_steady_table(paths, sets=None, summarize=summarize_file):

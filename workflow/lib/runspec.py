@@ -12,11 +12,12 @@ Layout, below ``<results_dir>/runs/<numerics tag>/``::
 """
 import itertools
 
+from solver.ranges import TACK_KEYS
+
 #: Regular expression of one number as written by `fmt` (used as wildcard constraint).
 NUMBER = r"-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?"
 
 STEADY_KEYS = ("R3", "T0", "A")
-TACK_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
 TACK_DEFAULTS = {"sigma": 0.0, "chord": 2.0}
 
 

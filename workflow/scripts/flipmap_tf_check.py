@@ -9,7 +9,8 @@ with logged(snakemake.log[0]):
     import pandas as pd
 
     from solver.files import atomic_path
-    from solver.tables.flipmap import PARAMS, boundary_sample
+    from solver.ranges import TACK_KEYS
+    from solver.tables.flipmap import boundary_sample
     from workflow.lib import flipmaps as fm
 
     p = snakemake.params
@@ -17,7 +18,7 @@ with logged(snakemake.log[0]):
                              pd.read_csv(snakemake.input.trials), p.n)
     rows = []
     for r in sample.to_dict("records"):
-        spec = {k: float(r[k]) for k in PARAMS}
+        spec = {k: float(r[k]) for k in TACK_KEYS}
         point = {k: v for k, v in spec.items() if k != r["vary"]}
         trials = fm.trials(point, r["vary"], p.numerics, p.steady, p.steady_dir, p.tack_dir,
                            p.t_i, p.t_f)
