@@ -109,7 +109,7 @@ figures:
 threads: 1                    # per solver run (NUMBA_NUM_THREADS / OMP_NUM_THREADS)
 bundle: 6                     # set runs per job (python -m solver batch); 1 = one job per run
 
-# Default resources of the run rules (the SLURM profile may override them).
+# Resources of the run jobs, the one place they are set (config/README.md#resources).
 resources:                    # measured: ~220 MB and 10 s - 2 min per paper-resolution run
   steady: {runtime: 30, mem_mb: 1000}
   tack: {runtime: 120, mem_mb: 1000}

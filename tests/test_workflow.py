@@ -225,6 +225,39 @@ def test_figure_only_runs_use_tack_run(tmp_path):
     assert counts["tack_bundle"] == 1 and counts["tack_run"] == len(alone)
 
 
+def job_resources(out):
+    """[(rule, {resource: value})] of the run jobs of a dry-run's output."""
+    jobs = []
+    for block in re.split(r"\n(?=(?:local)?rule \w+:\n)", out):
+        rule = re.match(r"(?:local)?rule (\w+):", block)
+        res = re.search(r"^    resources: (.*)$", block, re.M)
+        if rule and res and (rule.group(1) in ("steady_run", "flipmap_point") or is_tack(rule.group(1))):
+            jobs.append((rule.group(1), dict(kv.split("=", 1) for kv in res.group(1).split(", "))))
+    return jobs
+
+
+@pytest.mark.slow
+def test_run_jobs_take_their_resources_from_the_config(tmp_path):
+    """Runtime and memory of every run job are the config's `resources` (here the quick preset
+    with the steady runtime changed by one more config file): a bundle of n runs gets n times
+    the runtime of one; a key the presets leave alone keeps its value."""
+    extra = tmp_path / "extra.yaml"
+    extra.write_text(yaml.safe_dump({"resources": {"steady": {"runtime": 7}}}))
+    out = snakemake("-n", "all", "flipmap", "--configfile", "config/quick.yaml", str(extra),
+                    tmp_path=tmp_path).stdout
+    jobs = job_resources(out)
+    want = {k: dict(v) for k, v in QUICK["resources"].items()}
+    want["steady"]["runtime"] = 7
+    kinds = {"steady_run": "steady", "tack_run": "tack", "flipmap_point": "flipmap"}
+    assert {r for r, _ in jobs} >= set(kinds) and any(is_tack(r) and r != "tack_run" for r, _ in jobs)
+    n_runs = {m.group(1): len(m.group(2).split(", ")) for m in re.finditer(
+        r"rule (tack_bundle_\d+):\n    input: .*\n    output: (.*)\n", out)}
+    for rule, res in jobs:
+        w = want[kinds.get(rule, "tack")]
+        assert int(res["mem_mb"]) == w["mem_mb"], rule
+        assert int(res["runtime"]) == w["runtime"] * n_runs.get(rule, 1), rule
+
+
 @pytest.fixture(scope="module")
 def paper_sets(tmp_path_factory):
     """(tack, steady) parameter sets that runs.csv and steady.csv of the paper preset need."""

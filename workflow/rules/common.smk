@@ -263,8 +263,12 @@ def solver_shell(command):
             f"OPENBLAS_NUM_THREADS={{threads}} python3 -m solver {command} > {{log}} 2>&1")
 
 
-def resource(kind, name, default):
-    return config.get("resources", {}).get(kind, {}).get(name, default)
+def run_resources(kind, n_runs=1):
+    """Resources of a job of n_runs runs of one kind (config `resources`, the one place they
+    are set): the same memory, n_runs times the runtime of one run (they take turns)."""
+    res = dict(config["resources"][kind])
+    res["runtime"] = n_runs * res["runtime"]
+    return res
 
 
 # ---- flip-boundary maps (config `flipmap:`; rules in flipmap.smk)

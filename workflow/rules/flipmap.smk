@@ -2,6 +2,10 @@
 # runs the search of solver/flipmap.py, whose trials are ordinary result files; then one
 # table pair and one figure per map. Not part of `all`: `snakemake -j2 flipmap`.
 
+wildcard_constraints:
+    map="[A-Za-z0-9_]+",
+
+
 localrules:
     flipmap_table,
     flipmap_tables,
@@ -19,7 +23,6 @@ rule flipmap_point:
     benchmark:
         f"{BENCH}/flipmap/{{map}}/{{point}}.tsv"
     wildcard_constraints:
-        map="[A-Za-z0-9_]+",
         point="[^/]+",
     params:
         map=lambda wildcards: FLIPMAPS[wildcards.map],
@@ -31,8 +34,7 @@ rule flipmap_point:
         tack_dir=lambda wildcards: flipmap_tack_dir(wildcards.map),
     threads: config["threads"]
     resources:
-        mem_mb=resource("flipmap", "mem_mb", 1000),
-        runtime=resource("flipmap", "runtime", 600),
+        **run_resources("flipmap"),
     conda:
         "../envs/sail.yaml"
     script:
@@ -47,8 +49,6 @@ rule flipmap_table:
         trials=f"{RES}/tables/flipmap/{{map}}/trials.csv",
     log:
         f"{LOGS}/tables/flipmap_{{map}}.log",
-    wildcard_constraints:
-        map="[A-Za-z0-9_]+",
     conda:
         "../envs/sail.yaml"
     script:
@@ -80,8 +80,6 @@ rule flipmap_figure:
         pdf=f"{RES}/figures/flipmap_{{map}}.pdf",
     log:
         f"{LOGS}/figures/flipmap_{{map}}.log",
-    wildcard_constraints:
-        map="[A-Za-z0-9_]+",
     params:
         map=lambda wildcards: FLIPMAPS[wildcards.map],
     conda:
@@ -116,8 +114,6 @@ rule flipmap_tf_check:
         f"{RES}/tables/flipmap/{{map}}/tf_check.csv",
     log:
         f"{LOGS}/tables/flipmap_{{map}}_tf_check.log",
-    wildcard_constraints:
-        map="[A-Za-z0-9_]+",
     params:
         n=FLIPMAP_TF_SAMPLE,
         numerics=fm.numerics_kwargs(config["numerics"]),
@@ -128,8 +124,7 @@ rule flipmap_tf_check:
         tack_dir=TACK_DIR,
     threads: config["threads"]
     resources:
-        mem_mb=resource("flipmap", "mem_mb", 1000),
-        runtime=resource("flipmap", "runtime", 600),
+        **run_resources("flipmap"),
     conda:
         "../envs/sail.yaml"
     script:

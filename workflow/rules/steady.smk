@@ -13,8 +13,7 @@ rule steady_run:
         args=steady_args,
     threads: config["threads"]
     resources:
-        mem_mb=resource("steady", "mem_mb", 2000),
-        runtime=resource("steady", "runtime", 60),
+        **run_resources("steady"),
     conda:
         "../envs/sail.yaml"
     shell:

@@ -24,8 +24,7 @@ rule tack_run:
         args=tack_args,
     threads: config["threads"]
     resources:
-        mem_mb=resource("tack", "mem_mb", 4000),
-        runtime=resource("tack", "runtime", 720),
+        **run_resources("tack"),
     conda:
         "../envs/sail.yaml"
     shell:
@@ -49,8 +48,7 @@ for _i, (_name, _runs) in enumerate(TACK_BUNDLES.items()):
             commands=batch_commands(_runs),
         threads: config["threads"]
         resources:
-            mem_mb=resource("tack", "mem_mb", 4000),
-            runtime=len(_runs) * resource("tack", "runtime", 720),
+            **run_resources("tack", len(_runs)),
         conda:
             "../envs/sail.yaml"
         shell:

@@ -18,25 +18,7 @@ default-resources:
   # slurm_partition: "<partition>"
   # slurm_account: "<account>"
 
-# Per-rule resources of the two rules that become SLURM jobs; tables, figures, movies and
-# the paper check are localrules and run on the submitting host. A paper-resolution
-# tack run is single-threaded and needs about 220 MB (measured max_rss, results/benchmarks);
-# runtime is its wall-time limit in minutes, generous against the measured 10 s - 2 min per
-# run (docs/performance.md). The bundle rules (tack_bundle_<i>, generated, so not nameable
-# here) take the config's resources.tack instead, runtime times their number of runs.
-set-threads:
-  steady_run: 1
-  tack_run: 1
-set-resources:
-  steady_run:
-    runtime: 30
-    mem_mb: 1000
-    cpus_per_task: 1
-  tack_run:
-    runtime: 120
-    mem_mb: 1000
-    cpus_per_task: 1
-  flipmap_point:          # one boundary point of a flip map: its ~11 trials one after another
-    runtime: 360
-    mem_mb: 1000
-    cpus_per_task: 1
+# The run rules (steady_run, tack_run, the bundles tack_bundle_<i>, flipmap_point) take their
+# runtime and mem_mb from the config's `resources` (config/README.md) and their threads from
+# its `threads`; tables, figures, movies and the paper check are localrules and run on the
+# submitting host.
