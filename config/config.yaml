@@ -106,7 +106,7 @@ figures:
   max_runs_per_panel: null    # null = every run of every panel
   max_movies: null            # null = every movie of the spec
 
-threads: 1                    # per solver run (NUMBA_NUM_THREADS / OMP_NUM_THREADS)
+threads: 1                    # per solver run job (Snakemake sets OMP/MKL/OPENBLAS_NUM_THREADS)
 bundle: 6                     # set runs per job (python -m solver batch); 1 = one job per run
 
 # Resources of the run jobs, the one place they are set (config/README.md#resources).

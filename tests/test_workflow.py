@@ -5,6 +5,7 @@ disk never change the job counts. The end-to-end run is in test_workflow_e2e.py.
 """
 import itertools
 import json
+import os
 import re
 import shlex
 import subprocess
@@ -675,8 +676,9 @@ def run_commands(out):
 
 @pytest.mark.slow
 def test_run_commands_follow_the_cli_contract(tmp_path):
-    """Shell commands of the run jobs: resolution flags, --bump only at A = 0, thread counts;
-    a bundle's runs get exactly the commands tack_run gives them."""
+    """Shell commands of the run jobs: resolution flags, --bump only at A = 0, no thread
+    variables of their own (test_snakemake_sets_the_threads_of_a_job); a bundle's runs get
+    exactly the commands tack_run gives them."""
     out = snakemake("fig04", "fig07", "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout
     runs = run_commands(out)
     steady = [cmd for cmd, _ in runs.values() if cmd[0] == "steady"]
@@ -685,7 +687,7 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     assert len(steady) == 44 + 3 and len(tack) == 5
     num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
     for cmd, line in runs.values():
-        assert "NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1" in line
+        assert line.startswith("Shell command: python3 -m solver ") and "THREADS" not in line
         assert (f"--m {num['m']} --delta {num['delta']:g} --delta0 {num['delta0']:g} "
                 f"--save-dt {num['save_dt']:g} "
                 f"--shedding {num['shedding']} --rtol {num['rtol']:g} --atol {num['atol']:g} "
@@ -703,3 +705,43 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     assert {o for o, (cmd, _) in runs.items() if cmd[0] == "tack"} <= set(batch)
     alone = run_commands(snakemake(*batch, "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout)
     assert {o: cmd for o, (cmd, line) in alone.items() if " -m solver tack " in line} == batch
+
+
+def test_snakemake_sets_the_threads_of_a_job(tmp_path):
+    """The run rules' commands set no thread variables: Snakemake gives every shell and script
+    job OMP_NUM_THREADS, MKL_NUM_THREADS and OPENBLAS_NUM_THREADS = its threads."""
+    (tmp_path / "Snakefile").write_text(
+        'rule all:\n    input: "shell.txt", "script.txt"\n\n'
+        'rule shell_job:\n    output: "shell.txt"\n    threads: 3\n'
+        '    shell: "env > {output}"\n\n'
+        'rule script_job:\n    output: "script.txt"\n    threads: 3\n    script: "env.py"\n')
+    (tmp_path / "env.py").write_text(
+        "import os\nwith open(snakemake.output[0], 'w') as f:\n"
+        "    f.writelines(f'{k}={v}\\n' for k, v in os.environ.items())\n")
+    env = {k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-c3", "--nolock"], cwd=tmp_path,
+                          env=env, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    for name in ("shell.txt", "script.txt"):
+        got = dict(l.split("=", 1) for l in (tmp_path / name).read_text().splitlines() if "=" in l)
+        assert {k: got.get(k) for k in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")} \
+            == dict.fromkeys(("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"), "3"), name
+
+
+def test_no_kernel_uses_numba_threads():
+    """NUMBA_NUM_THREADS would only matter for parallel kernels (parallel=True): there are none,
+    so the workflow does not set it."""
+    import importlib
+    import pkgutil
+
+    import solver
+    from numba.core.registry import CPUDispatcher
+
+    kernels = {}
+    for m in pkgutil.walk_packages(solver.__path__, "solver."):
+        if not m.name.endswith("__main__"):
+            mod = importlib.import_module(m.name)
+            kernels.update({f"{m.name}.{k}": v for k, v in vars(mod).items()
+                            if isinstance(v, CPUDispatcher)})
+    assert len(kernels) > 20
+    assert [k for k, v in kernels.items() if v.targetoptions.get("parallel")] == []

@@ -257,10 +257,10 @@ def batch_commands(runs):
 
 
 def solver_shell(command):
-    """Shell command of a solver job: `python3 -m solver COMMAND`, with the job's threads
-    (config `threads`) for numba and the BLAS libraries, and its output in the log."""
-    return ("NUMBA_NUM_THREADS={threads} OMP_NUM_THREADS={threads} MKL_NUM_THREADS={threads} "
-            f"OPENBLAS_NUM_THREADS={{threads}} python3 -m solver {command} > {{log}} 2>&1")
+    """Shell command of a solver job: `python3 -m solver COMMAND`, its output in the log.
+    Snakemake sets OMP_NUM_THREADS, MKL_NUM_THREADS and OPENBLAS_NUM_THREADS of the job to
+    its threads (config `threads`); no kernel uses numba's own threads."""
+    return f"python3 -m solver {command} > {{log}} 2>&1"
 
 
 def run_resources(kind, n_runs=1):

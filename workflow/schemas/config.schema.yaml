@@ -202,7 +202,7 @@ properties:
     type: integer
     minimum: 1
     maximum: 256
-    description: threads per solver run (NUMBA_NUM_THREADS, OMP_NUM_THREADS)
+    description: threads per solver run job (Snakemake sets OMP_NUM_THREADS, MKL_NUM_THREADS, OPENBLAS_NUM_THREADS)
   bundle:
     type: integer
     minimum: 1

@@ -8,13 +8,6 @@ import sys
 import traceback
 
 
-def solver_threads(n):
-    """Threads of the solver in this process, as the run rules' shell commands set them
-    (common.smk); before numba is imported."""
-    for var in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-        os.environ[var] = str(n)
-
-
 @contextlib.contextmanager
 def logged(path):
     """Redirect stdout/stderr to `path`; a failure's traceback goes there too, then re-raises.

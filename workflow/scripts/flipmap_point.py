@@ -3,9 +3,7 @@
 Output: one JSON file with the point, its trials and its transitions. The trials are
 ordinary result files in the run folders of the map (reused when they exist).
 """
-from _log import logged, solver_threads
-
-solver_threads(snakemake.threads)
+from _log import logged
 
 with logged(snakemake.log[0]):
     import json

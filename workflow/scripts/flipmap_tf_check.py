@@ -1,9 +1,7 @@
 """Snakemake script: does the map's t_f classify as the preset's t_f does? The trials at the
 ends of the brackets (solver.tables.flipmap.boundary_sample) are rerun to the preset's t_f,
 as ordinary runs of the preset's run folder, and both classes are tabulated."""
-from _log import logged, solver_threads
-
-solver_threads(snakemake.threads)
+from _log import logged
 
 with logged(snakemake.log[0]):
     import pandas as pd
