@@ -93,3 +93,7 @@ PARAMETERS = {
     "checkpoint_every": POSITIVE,
     "wake_save_dt": NONNEGATIVE,
 }
+
+#: The parameters of one tack run, in this order: its result path, runs.csv's columns, the
+#: flip maps and the figures' labels (the sweep varies the first six, tables.groups.SWEEP_KEYS).
+TACK_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")

@@ -5,6 +5,7 @@ disk never change the job counts. The end-to-end run is in test_workflow_e2e.py.
 """
 import itertools
 import json
+import os
 import re
 import shlex
 import subprocess
@@ -223,6 +224,39 @@ def test_figure_only_runs_use_tack_run(tmp_path):
     assert alone and not alone & sets
     counts = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
     assert counts["tack_bundle"] == 1 and counts["tack_run"] == len(alone)
+
+
+def job_resources(out):
+    """[(rule, {resource: value})] of the run jobs of a dry-run's output."""
+    jobs = []
+    for block in re.split(r"\n(?=(?:local)?rule \w+:\n)", out):
+        rule = re.match(r"(?:local)?rule (\w+):", block)
+        res = re.search(r"^    resources: (.*)$", block, re.M)
+        if rule and res and (rule.group(1) in ("steady_run", "flipmap_point") or is_tack(rule.group(1))):
+            jobs.append((rule.group(1), dict(kv.split("=", 1) for kv in res.group(1).split(", "))))
+    return jobs
+
+
+@pytest.mark.slow
+def test_run_jobs_take_their_resources_from_the_config(tmp_path):
+    """Runtime and memory of every run job are the config's `resources` (here the quick preset
+    with the steady runtime changed by one more config file): a bundle of n runs gets n times
+    the runtime of one; a key the presets leave alone keeps its value."""
+    extra = tmp_path / "extra.yaml"
+    extra.write_text(yaml.safe_dump({"resources": {"steady": {"runtime": 7}}}))
+    out = snakemake("-n", "all", "flipmap", "--configfile", "config/quick.yaml", str(extra),
+                    tmp_path=tmp_path).stdout
+    jobs = job_resources(out)
+    want = {k: dict(v) for k, v in QUICK["resources"].items()}
+    want["steady"]["runtime"] = 7
+    kinds = {"steady_run": "steady", "tack_run": "tack", "flipmap_point": "flipmap"}
+    assert {r for r, _ in jobs} >= set(kinds) and any(is_tack(r) and r != "tack_run" for r, _ in jobs)
+    n_runs = {m.group(1): len(m.group(2).split(", ")) for m in re.finditer(
+        r"rule (tack_bundle_\d+):\n    input: .*\n    output: (.*)\n", out)}
+    for rule, res in jobs:
+        w = want[kinds.get(rule, "tack")]
+        assert int(res["mem_mb"]) == w["mem_mb"], rule
+        assert int(res["runtime"]) == w["runtime"] * n_runs.get(rule, 1), rule
 
 
 @pytest.fixture(scope="module")
@@ -642,8 +676,9 @@ def run_commands(out):
 
 @pytest.mark.slow
 def test_run_commands_follow_the_cli_contract(tmp_path):
-    """Shell commands of the run jobs: resolution flags, --bump only at A = 0, thread counts;
-    a bundle's runs get exactly the commands tack_run gives them."""
+    """Shell commands of the run jobs: resolution flags, --bump only at A = 0, no thread
+    variables of their own (test_snakemake_sets_the_threads_of_a_job); a bundle's runs get
+    exactly the commands tack_run gives them."""
     out = snakemake("fig04", "fig07", "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout
     runs = run_commands(out)
     steady = [cmd for cmd, _ in runs.values() if cmd[0] == "steady"]
@@ -652,7 +687,7 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     assert len(steady) == 44 + 3 and len(tack) == 5
     num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
     for cmd, line in runs.values():
-        assert "NUMBA_NUM_THREADS=1 OMP_NUM_THREADS=1" in line
+        assert line.startswith("Shell command: python3 -m solver ") and "THREADS" not in line
         assert (f"--m {num['m']} --delta {num['delta']:g} --delta0 {num['delta0']:g} "
                 f"--save-dt {num['save_dt']:g} "
                 f"--shedding {num['shedding']} --rtol {num['rtol']:g} --atol {num['atol']:g} "
@@ -670,3 +705,43 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     assert {o for o, (cmd, _) in runs.items() if cmd[0] == "tack"} <= set(batch)
     alone = run_commands(snakemake(*batch, "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout)
     assert {o: cmd for o, (cmd, line) in alone.items() if " -m solver tack " in line} == batch
+
+
+def test_snakemake_sets_the_threads_of_a_job(tmp_path):
+    """The run rules' commands set no thread variables: Snakemake gives every shell and script
+    job OMP_NUM_THREADS, MKL_NUM_THREADS and OPENBLAS_NUM_THREADS = its threads."""
+    (tmp_path / "Snakefile").write_text(
+        'rule all:\n    input: "shell.txt", "script.txt"\n\n'
+        'rule shell_job:\n    output: "shell.txt"\n    threads: 3\n'
+        '    shell: "env > {output}"\n\n'
+        'rule script_job:\n    output: "script.txt"\n    threads: 3\n    script: "env.py"\n')
+    (tmp_path / "env.py").write_text(
+        "import os\nwith open(snakemake.output[0], 'w') as f:\n"
+        "    f.writelines(f'{k}={v}\\n' for k, v in os.environ.items())\n")
+    env = {k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-c3", "--nolock"], cwd=tmp_path,
+                          env=env, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    for name in ("shell.txt", "script.txt"):
+        got = dict(l.split("=", 1) for l in (tmp_path / name).read_text().splitlines() if "=" in l)
+        assert {k: got.get(k) for k in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")} \
+            == dict.fromkeys(("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"), "3"), name
+
+
+def test_no_kernel_uses_numba_threads():
+    """NUMBA_NUM_THREADS would only matter for parallel kernels (parallel=True): there are none,
+    so the workflow does not set it."""
+    import importlib
+    import pkgutil
+
+    import solver
+    from numba.core.registry import CPUDispatcher
+
+    kernels = {}
+    for m in pkgutil.walk_packages(solver.__path__, "solver."):
+        if not m.name.endswith("__main__"):
+            mod = importlib.import_module(m.name)
+            kernels.update({f"{m.name}.{k}": v for k, v in vars(mod).items()
+                            if isinstance(v, CPUDispatcher)})
+    assert len(kernels) > 20
+    assert [k for k, v in kernels.items() if v.targetoptions.get("parallel")] == []

@@ -257,14 +257,18 @@ def batch_commands(runs):
 
 
 def solver_shell(command):
-    """Shell command of a solver job: `python3 -m solver COMMAND`, with the job's threads
-    (config `threads`) for numba and the BLAS libraries, and its output in the log."""
-    return ("NUMBA_NUM_THREADS={threads} OMP_NUM_THREADS={threads} MKL_NUM_THREADS={threads} "
-            f"OPENBLAS_NUM_THREADS={{threads}} python3 -m solver {command} > {{log}} 2>&1")
+    """Shell command of a solver job: `python3 -m solver COMMAND`, its output in the log.
+    Snakemake sets OMP_NUM_THREADS, MKL_NUM_THREADS and OPENBLAS_NUM_THREADS of the job to
+    its threads (config `threads`); no kernel uses numba's own threads."""
+    return f"python3 -m solver {command} > {{log}} 2>&1"
 
 
-def resource(kind, name, default):
-    return config.get("resources", {}).get(kind, {}).get(name, default)
+def run_resources(kind, n_runs=1):
+    """Resources of a job of n_runs runs of one kind (config `resources`, the one place they
+    are set): the same memory, n_runs times the runtime of one run (they take turns)."""
+    res = dict(config["resources"][kind])
+    res["runtime"] = n_runs * res["runtime"]
+    return res
 
 
 # ---- flip-boundary maps (config `flipmap:`; rules in flipmap.smk)

@@ -1,15 +1,14 @@
 """Snakemake script: does the map's t_f classify as the preset's t_f does? The trials at the
 ends of the brackets (solver.tables.flipmap.boundary_sample) are rerun to the preset's t_f,
 as ordinary runs of the preset's run folder, and both classes are tabulated."""
-from _log import logged, solver_threads
-
-solver_threads(snakemake.threads)
+from _log import logged
 
 with logged(snakemake.log[0]):
     import pandas as pd
 
     from solver.files import atomic_path
-    from solver.tables.flipmap import PARAMS, boundary_sample
+    from solver.ranges import TACK_KEYS
+    from solver.tables.flipmap import boundary_sample
     from workflow.lib import flipmaps as fm
 
     p = snakemake.params
@@ -17,7 +16,7 @@ with logged(snakemake.log[0]):
                              pd.read_csv(snakemake.input.trials), p.n)
     rows = []
     for r in sample.to_dict("records"):
-        spec = {k: float(r[k]) for k in PARAMS}
+        spec = {k: float(r[k]) for k in TACK_KEYS}
         point = {k: v for k, v in spec.items() if k != r["vary"]}
         trials = fm.trials(point, r["vary"], p.numerics, p.steady, p.steady_dir, p.tack_dir,
                            p.t_i, p.t_f)
