@@ -15,11 +15,10 @@ from .kinematics import Ramp, Tack
 from .forces import forces
 from .membrane import Phys, evaluate, make_work, no_free_sheet, operators, rest_history
 from .numerics import Numerics, numerics_attrs
+from .ranges import DEFAULTS
 from .runner import run, stack
 from .simulation import STARTING_VORTEX_DISTANCE, Simulation
 from .steady import steady_solve
-
-T_RAMP_DEFAULT = 40.0
 
 #: Adaptive ramps of steady runs use at least this tolerance: the ramp only seeds the direct
 #: steady solve, which converges the shape whatever the ramp's time accuracy.
@@ -46,8 +45,9 @@ def _y_defl(Z):
     return float(np.max(np.abs(((Z - Z[0]) / c).imag)))
 
 
-def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.0,
-                    progress=True, checkpoint=None, checkpoint_every=120.0):
+def simulate_steady(R3, T0, A, R1=DEFAULTS.steady_R1, tf=DEFAULTS.steady_t_f, numerics=None,
+                    bump=0.0, progress=True, checkpoint=None,
+                    checkpoint_every=DEFAULTS.checkpoint_every):
     """Steady shape at angle of attack -A (paper sec. 3).
 
     1. Ramp Theta(t) = -(1 - exp(-(t/5)^3)) A from the flat membrane at rest (eq. (13)),
@@ -61,7 +61,7 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
     The last row of the result is the polished steady state (when it converged).
     """
     num = (numerics or Numerics()).validate()
-    kin = Ramp(A, eta=5.0)
+    kin = Ramp(A)
     ramp_num = num if num.fixed_step else replace(num, rtol=max(num.rtol, RAMP_RTOL),
                                                    atol=max(num.atol, 0.1 * RAMP_RTOL))
     m = num.m
@@ -110,7 +110,7 @@ def simulate_steady(R3, T0, A, R1=0.1, tf=T_RAMP_DEFAULT, numerics=None, bump=0.
             reason = "steady polish did not converge; last row is the ramp state"
     attrs = dict(kind="steady", status=status, status_reason=reason,
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=float(R3), T0=float(T0),
-                 A=float(A), eta=5.0, t_f=float(tf), bump=float(bump),
+                 A=float(A), eta=kin.eta, t_f=float(tf), bump=float(bump),
                  steady_converged=int(converged), ramp_lift_end=float(lift_ramp),
                  ramp_rtol=float(ramp_num.rtol),
                  polish_shift=shift, wake_dipole_lost=sim.dipole_lost,
@@ -148,9 +148,9 @@ def initial_state(steady):
     return steady.series["x"][-1] + 1j * steady.series["y"][-1]
 
 
-def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=5.0, tf=500.0,
-                  numerics=None, progress=True, initial_path="", checkpoint=None,
-                  checkpoint_every=120.0):
+def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=DEFAULTS.t_i,
+                  tf=DEFAULTS.tack_t_f, numerics=None, progress=True, initial_path="",
+                  checkpoint=None, checkpoint_every=DEFAULTS.checkpoint_every):
     """Tacking run from a steady result (paper secs. 4-7).
 
     The membrane starts at rest in the steady shape with the steady bound circulation

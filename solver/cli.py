@@ -2,11 +2,13 @@
 
 Exit status: 0 on success (also when the physics failed: the run is then stored with
 status 'failed'), 2 for bad input (one line naming the parameter; nothing is written),
-1 for an unexpected error (a bug). `batch` returns the largest status of its runs.
+3 when the output cannot be written (a full disk: one line; no partial file, and the
+checkpoint is kept), 1 for an unexpected error (a bug). `batch` returns the largest
+status of its runs.
 """
 import argparse
+import errno
 import json
-import math
 import os
 import re
 import shlex
@@ -16,7 +18,7 @@ import traceback
 from pathlib import Path
 
 from .numerics import SHEDDING, Numerics
-from .ranges import NUMERICS, PARAMETERS
+from .ranges import DEFAULTS as RUN, NUMERICS, PARAMETERS, run_size_problem
 
 DEFAULTS = Numerics()
 
@@ -25,9 +27,13 @@ class InputError(Exception):
     """Bad user input: reported as one line, exit status 2."""
 
 
-#: Most time steps a run may ask for (--tf / --dt): far above the paper's 5e4, far below
-#: what would exhaust memory in the precomputed trailing-edge grid.
-MAX_STEPS = 10 ** 7
+class OutputError(Exception):
+    """The result or checkpoint could not be written (a full disk): one line, exit status 3."""
+
+
+EXIT_OUTPUT = 3
+#: Write errors of the machine, not of the program: a full disk or quota, a failing disk.
+DISK_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -140,7 +146,8 @@ def _add_numerics(p):
                    help="checkpoint file (default: OUTPUT.ckpt); if it exists and matches the "
                         "parameters, the run resumes from it; removed when the run ends")
     c.add_argument("--checkpoint-every", type=_ranged("--checkpoint-every", "checkpoint_every"),
-                   default=120.0, help="wall-clock seconds between checkpoints (default 120)")
+                   default=RUN.checkpoint_every,
+                   help=f"wall-clock seconds between checkpoints (default {RUN.checkpoint_every:g})")
     c.add_argument("--no-checkpoint", action="store_true", help="do not write checkpoints")
 
 
@@ -158,11 +165,12 @@ def build_parser():
     s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help="stretching rigidity R3 >= 0 (eq. (4), eq:membrane)")
     s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help="pretension T0 >= 0 (eq. (4), eq:membrane)")
     s.add_argument("--A", type=_ranged("--A", "A"), required=True,
-                   help="angle of attack A in degrees, |A| < 90 (Theta -> -A)")
-    s.add_argument("--R1", type=_ranged("--R1", "R1"), default=0.1,
-                   help="membrane mass R1 > 0 during the ramp (does not affect the steady shape; default 0.1)")
-    s.add_argument("--tf", type=_ranged("--tf", "t_f"), default=40.0,
-                   help="end time of the ramp before the steady solve (default 40)")
+                   help="angle of attack A in degrees, 0 <= A < 90 (Theta -> -A)")
+    s.add_argument("--R1", type=_ranged("--R1", "R1"), default=RUN.steady_R1,
+                   help="membrane mass R1 > 0 during the ramp (does not affect the steady shape; "
+                        f"default {RUN.steady_R1:g})")
+    s.add_argument("--tf", type=_ranged("--tf", "t_f"), default=RUN.steady_t_f,
+                   help=f"end time of the ramp before the steady solve (default {RUN.steady_t_f:g})")
     s.add_argument("--bump", type=_ranged("--bump", "bump"), default=0.0,
                    help="initial symmetric bump y = bump (1 - alpha^2); needed at A = 0 to leave the flat state (default 0)")
     s.add_argument("-o", "--output", required=True, help="output HDF5 file")
@@ -181,11 +189,12 @@ def build_parser():
     t.add_argument("--sigma", type=_ranged("--sigma", "sigma"), default=0.0,
                    help="overshoot sigma >= 0 (appendix A; default 0)")
     t.add_argument("--chord", type=_ranged("--chord", "chord"), default=2.0,
-                   help="final chord C in (0, 2]; C < 2 is the slack sail of sec. 7 (default 2)")
-    t.add_argument("--ti", type=_ranged("--ti", "t_i"), default=5.0,
-                   help="start t_i of the tack (or of the chord shortening when --chord < 2; default 5)")
-    t.add_argument("--tf", type=_ranged("--tf", "t_f"), default=500.0,
-                   help="final time (default 500)")
+                   help="final chord C in [0.1, 2]; C < 2 is the slack sail of sec. 7 (default 2)")
+    t.add_argument("--ti", type=_ranged("--ti", "t_i"), default=RUN.t_i,
+                   help="start t_i of the tack (or of the chord shortening when --chord < 2; "
+                        f"default {RUN.t_i:g})")
+    t.add_argument("--tf", type=_ranged("--tf", "t_f"), default=RUN.tack_t_f,
+                   help=f"final time (default {RUN.tack_t_f:g})")
     t.add_argument("-o", "--output", required=True, help="output HDF5 file")
     _add_numerics(t)
 
@@ -227,8 +236,7 @@ def _numerics(args):
         return Numerics(m=args.m, delta=args.delta, delta0=args.delta0, save_dt=args.save_dt,
                         shedding=args.shedding, **chosen).validate()
     except ValueError as exc:
-        msg = str(exc).replace("_", "-").replace(" dt (", " --dt (")
-        raise InputError(f"--{msg}") from None
+        raise InputError(_flag_names(str(exc))) from None
 
 
 def _check_output(path, flag="-o"):
@@ -236,7 +244,14 @@ def _check_output(path, flag="-o"):
     nothing and leaves nothing behind (folders are only created when the result is)."""
     if not str(path).strip():
         raise InputError(f"{flag}: empty path")
-    out = Path(path)
+    try:
+        return _writable(Path(path), path, flag)
+    except OSError as exc:      # a name too long for the file system, a loop of links, ...
+        short = str(path) if len(str(path)) < 80 else f"{str(path)[:60]}..."
+        raise InputError(f"{flag}: cannot use {short} ({exc.strerror})") from None
+
+
+def _writable(out, path, flag):
     if out.is_dir():
         raise InputError(f"{flag}: {path} is a directory")
     if out.exists() and not os.access(out, os.W_OK):
@@ -248,6 +263,12 @@ def _check_output(path, flag="-o"):
         parent = parent.parent
     if not parent.is_dir():
         raise InputError(f"{flag}: {path} cannot be created ({parent} is not a folder)")
+    name_max = os.pathconf(parent, "PC_NAME_MAX")
+    # the file is first written as .NAME.XXXXXXXX.tmp (solver.files.atomic_path)
+    longest = name_max - len("..XXXXXXXX.tmp")
+    if len(os.fsencode(out.name)) > longest:
+        raise InputError(f"{flag}: file name {out.name[:40]}... is too long "
+                         f"({len(os.fsencode(out.name))} bytes; at most {longest})")
     try:   # a real probe: os.access says yes to root, and to read-only mounts
         with tempfile.TemporaryFile(dir=parent):
             pass
@@ -256,12 +277,25 @@ def _check_output(path, flag="-o"):
     return out
 
 
-def _check_steps(tf, dt, t0=0.0):
-    n = (tf - t0) / dt
-    if n < 1 - 1e-9:
-        raise InputError(f"--tf ({tf:g}) must be at least one time step --dt ({dt:g}) after t = {t0:g}")
-    if n > MAX_STEPS:
-        raise InputError(f"--tf / --dt = {n:.3g} time steps, more than the limit {MAX_STEPS:.0e}")
+def _check_steps(tf, num, t0=0.0):
+    """The run's steps and saved frames: at least one step, at most the limits of
+    `solver.ranges.run_size_problem` (checked before the run, so memory is never exhausted)."""
+    if num.fixed_step and (tf - t0) / num.dt < 1 - 1e-9:
+        raise InputError(f"--tf ({tf:g}) must be at least one time step --dt ({num.dt:g}) after t = {t0:g}")
+    if num.fixed_step:
+        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt)
+    else:
+        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt_max, num.dt_min)
+    if why is not None:
+        raise InputError(_flag_names(why))
+
+
+def _flag_names(message):
+    """A message naming config keys (t_f, dt, save_dt, ...) with the flags instead."""
+    keys = "|".join(sorted([*NUMERICS, "t_f"], key=len, reverse=True))
+    return re.sub(rf"\b({keys})\b",
+                  lambda k: "--tf" if k.group(1) == "t_f" else "--" + k.group(1).replace("_", "-"),
+                  message)
 
 
 def _check_initial(path):
@@ -280,15 +314,11 @@ def _check_initial(path):
     if a.get("status") != "completed":
         raise InputError(f"--initial: {path} is a steady run that did not complete "
                          f"(status {a.get('status')!r}: {a.get('status_reason', '')})")
-    for name, ok in (("R3", lambda v: v >= 0), ("T0", lambda v: v >= 0),
-                     ("A", lambda v: abs(v) < 90)):
+    for name in ("R3", "T0", "A"):
         v = a.get(name)
-        try:
-            good = v is not None and math.isfinite(float(v)) and ok(float(v))
-        except (TypeError, ValueError):
-            good = False
-        if not good:
-            raise InputError(f"--initial: {path} has an invalid attribute {name} = {v!r}")
+        if not PARAMETERS[name].contains(v):
+            raise InputError(f"--initial: {path} has an invalid attribute {name} = {v!r} "
+                             f"({name} must be {PARAMETERS[name].problem(v).split(', got')[0]})")
     for name in ("x", "y"):
         arr = steady.series.get(name)
         if arr is None or np.ndim(arr) != 2 or np.shape(arr)[0] < 1:
@@ -308,6 +338,9 @@ def main(argv=None):
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except OutputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_OUTPUT
 
 
 #: Subcommands a batch may run.
@@ -344,6 +377,9 @@ def _batch(commands):
         except InputError as exc:
             print(f"error: {run}: {exc}", file=sys.stderr)
             status = 2
+        except OutputError as exc:
+            print(f"error: {run}: {exc}", file=sys.stderr)
+            status = EXIT_OUTPUT
         except SystemExit as exc:       # --help inside a command
             status = 0 if exc.code is None else exc.code if isinstance(exc.code, int) else 1
         except Exception:               # a bug in one run: report it, run the others
@@ -369,8 +405,8 @@ def _dispatch(args):
 
     num = _numerics(args)
     out = _check_output(args.output)
-    if args.command == "steady" and num.fixed_step:
-        _check_steps(args.tf, num.dt)
+    if args.command == "steady":
+        _check_steps(args.tf, num)
     ckpt = None if args.no_checkpoint else (args.checkpoint or f"{out}.ckpt")
     if ckpt is not None:
         _check_output(ckpt, "--checkpoint")
@@ -382,7 +418,25 @@ def _dispatch(args):
                 if fh.read(4) != b"PK\x03\x04":
                     raise InputError(f"--checkpoint: {ckpt} exists and is not a checkpoint "
                                      "file (refusing to overwrite it)")
-    restart = dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every)
+    try:
+        res = _run(args, num, dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every))
+        io.write_result(out, res)
+    except OSError as exc:
+        if exc.errno not in DISK_ERRNOS:
+            raise
+        kept = f"; the checkpoint {ckpt} is kept" if ckpt and Path(ckpt).exists() else ""
+        raise OutputError(f"-o: cannot write {out} ({exc.strerror}){kept}") from None
+    if ckpt is not None and Path(ckpt).exists():
+        Path(ckpt).unlink()
+    if not args.quiet:
+        a = res.attrs
+        print(f"wrote {out}: status {a['status']}, t_reached {a['t_reached']:g}"
+              + (f" ({a['status_reason']})" if a["status_reason"] else ""), file=sys.stderr)
+    return 0
+
+
+def _run(args, num, restart):
+    """The checked run of a steady or tack command: its `solver.io.Result`."""
     if args.command == "steady":
         from .api import simulate_steady
         res = simulate_steady(args.R3, args.T0, args.A, R1=args.R1, tf=args.tf, numerics=num,
@@ -390,9 +444,6 @@ def _dispatch(args):
     else:
         from .api import simulate_tack
         steady = _check_initial(args.initial)
-        if not 0.0 <= float(steady.attrs["A"]) < 90.0:
-            raise InputError(f"--initial: {args.initial} has A = {steady.attrs['A']:g}; "
-                             "a tack needs 0 <= A < 90 degrees")
         if num.fixed_step and args.tack_time < num.dt:
             raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
                              f"step --dt ({num.dt:g})")
@@ -417,16 +468,8 @@ def _dispatch(args):
                              f"{args.tack_time:g} ({' '.join(str(exc).split())})") from None
         if args.tf <= args.ti:
             raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
-        if num.fixed_step:
-            _check_steps(args.tf, num.dt)
+        _check_steps(args.tf, num)
         res = simulate_tack(steady, args.R1, args.tack_time, xi=args.xi, sigma=args.sigma,
                             chord=args.chord, t_i=args.ti, tf=args.tf, numerics=num,
                             progress=not args.quiet, initial_path=args.initial, **restart)
-    io.write_result(out, res)
-    if ckpt is not None and Path(ckpt).exists():
-        Path(ckpt).unlink()
-    if not args.quiet:
-        a = res.attrs
-        print(f"wrote {out}: status {a['status']}, t_reached {a['t_reached']:g}"
-              + (f" ({a['status_reason']})" if a["status_reason"] else ""), file=sys.stderr)
-    return 0
+    return res

@@ -25,6 +25,7 @@ from pathlib import Path
 import time
 
 from .diagnostics import FLIPPED, INDETERMINATE, NOT_FLIPPED, summarize
+from .ranges import DEFAULTS
 
 OSCILLATING = "oscillating"
 FAILED = "failed"
@@ -179,11 +180,11 @@ class Trials:
     is the `evaluate` of `search`; `rows` holds one dict per trial.
     """
 
-    def __init__(self, point, vary, numerics, steady_path, tack_path, steady=None, t_i=5.0,
-                 t_f=500.0, log=print):
+    def __init__(self, point, vary, numerics, steady_path, tack_path, steady=None,
+                 t_i=DEFAULTS.t_i, t_f=DEFAULTS.tack_t_f, log=print):
         self.point, self.vary, self.numerics = dict(point), vary, numerics
         self.steady_path, self.tack_path = steady_path, tack_path
-        self.steady = {"R1": 0.1, "tf": None, "bump": 0.0} | dict(steady or {})
+        self.steady = {"R1": DEFAULTS.steady_R1, "tf": None, "bump": 0.0} | dict(steady or {})
         self.t_i, self.t_f, self.log = t_i, t_f, log
         self.rows = []
 

@@ -101,9 +101,13 @@ def _dataset(group, name, arr, opts):
 
 def write_result(path, result):
     """Write `result` to `path` atomically (`solver.files.atomic_path`): readers see either
-    the previous file or the complete new one, and nothing is left behind on an error."""
+    the previous file or the complete new one, and nothing is left behind on an error.
+
+    The file is built in memory and then written in one piece, so that a write error (a
+    full disk) is an OSError here, not an error inside the HDF5 library, which can crash."""
     with atomic_path(path) as tmp:
-        with h5py.File(tmp, "w", track_order=True, libver=("v110", "latest")) as f:
+        with h5py.File(tmp, "w", driver="core", backing_store=False, track_order=True,
+                       libver=("v110", "latest")) as f:
             attrs = dict(result.attrs)
             attrs.setdefault("schema_version", SCHEMA_VERSION)
             attrs.setdefault("version", __version__)
@@ -126,6 +130,10 @@ def write_result(path, result):
             # string attributes live in the global heap, which HDF5 does not checksum:
             # a digest of all attributes, itself in a checksummed object header
             prov.attrs[DIGEST] = np.frombuffer(_digest(f), dtype=np.uint8)
+            f.flush()
+            image = f.id.get_file_image()
+        with open(tmp, "wb") as fh:
+            fh.write(image)
 
 
 DIGEST = "attrs_sha256"

@@ -21,6 +21,8 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
+from .ranges import DEFAULTS, PARAMETERS
+
 #: Appendix A constants.
 SPAPS_TOL = 3e-3          # spaps tolerance: sum_j w_j (y_j - f(x_j))^2 = tol
 DELTA_B = 0.02            # width of the exp(-(t/delta_B)^3) blend
@@ -32,24 +34,12 @@ T_REST = 1.0
 _T_L = np.linspace(-0.02, 0.02, 21)
 _T_C = np.array([-0.05, 0.0, 0.05])
 _T_R = np.linspace(0.98, 1.02, 21)
-_XI_MAX = 0.43            # centre points must stay strictly between the end clusters
 
 
-def _finite(name, value):
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return v
-
-
-def _check_A(A):
-    A = _finite("A", A)
-    if not 0.0 <= A < 90.0:
-        raise ValueError(f"A must be in [0, 90) degrees, got {A}")
-    return A
+def _checked(name, value):
+    """`value` as a float, or ValueError('NAME must be ...') outside its range in
+    `solver.ranges.PARAMETERS`."""
+    return float(PARAMETERS[name].check(name, value))
 
 
 def _out(t, v):
@@ -250,11 +240,9 @@ class Ramp(_Kinematics):
     Chord 2, A in degrees; Theta = 0 for t <= 0.
     """
 
-    def __init__(self, A, eta=5.0):
-        self.A = _check_A(A)
-        self.eta = _finite("eta", eta)
-        if self.eta <= 0.0:
-            raise ValueError(f"eta must be > 0, got {self.eta}")
+    def __init__(self, A, eta=DEFAULTS.eta):
+        self.A = _checked("A", A)
+        self.eta = _checked("eta", eta)
         self._A_rad = math.radians(self.A)
 
     def state(self, t):
@@ -281,7 +269,7 @@ class Tack(_Kinematics):
     Parameters (A in degrees):
       tack_time (Delta t > 0), xi (offset, |xi| < 0.43), sigma (overshoot >= 0),
       t_i (>= 0; start of the tack, or of the chord shortening when chord < 2),
-      chord (final distance C between the ends, 0 < C <= 2).
+      chord (final distance C between the ends, 0.1 <= C <= 2); ranges: solver.ranges.
 
     Theta(t) = -A for t <= tack_start, +A for t >= tack_end, and in between
     Theta = 2 A Theta_hat(t_hat) - A (eq. (A5), eq:shiftyhatB), t = tack_start + t_hat tack_time.
@@ -290,23 +278,13 @@ class Tack(_Kinematics):
     (section 7, eqs. (18)-(20), eq:slackChord-eq:bc_TE_endshort).
     """
 
-    def __init__(self, A, tack_time, xi=0.0, sigma=0.0, t_i=5.0, chord=2.0):
-        self.A = _check_A(A)
-        self.tack_time = _finite("tack_time", tack_time)
-        if self.tack_time <= 0.0:
-            raise ValueError(f"tack_time must be > 0, got {self.tack_time}")
-        self.xi = _finite("xi", xi)
-        if abs(self.xi) >= _XI_MAX:
-            raise ValueError(f"xi must satisfy |xi| < {_XI_MAX}, got {self.xi}")
-        self.sigma = _finite("sigma", sigma)
-        if self.sigma < 0.0:
-            raise ValueError(f"sigma must be >= 0, got {self.sigma}")
-        self.t_i = _finite("t_i", t_i)
-        if self.t_i < 0.0:
-            raise ValueError(f"t_i must be >= 0, got {self.t_i}")
-        self.C = _finite("chord", chord)
-        if not 0.0 < self.C <= 2.0:
-            raise ValueError(f"chord must be in (0, 2], got {self.C}")
+    def __init__(self, A, tack_time, xi=0.0, sigma=0.0, t_i=DEFAULTS.t_i, chord=2.0):
+        self.A = _checked("A", A)
+        self.tack_time = _checked("tack_time", tack_time)
+        self.xi = _checked("xi", xi)           # |xi| < 0.43: the centre points stay between the end clusters
+        self.sigma = _checked("sigma", sigma)
+        self.t_i = _checked("t_i", t_i)
+        self.C = _checked("chord", chord)
         self.slack = self.C < 2.0
         self.t_s = T_S if self.slack else 0.0
         self.tack_start = self.t_i + (T_S + T_REST if self.slack else 0.0)

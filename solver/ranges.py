@@ -1,9 +1,11 @@
-"""Accepted ranges of the run parameters, in one table.
+"""Accepted ranges and defaults of the run parameters, in one place.
 
-The command line (`solver.cli`) builds its argument checks from it, `Numerics.validate`
-checks its fields against it, and the config schema (workflow/schemas/config.schema.yaml)
-states the same bounds: tests/test_ranges.py fails when the schema and this table
-disagree, so a config that validates never gives runs that exit with bad input.
+The command line (`solver.cli`) builds its argument checks from the tables,
+`Numerics.validate` and the kinematics (`solver.kinematics.Ramp`, `Tack`) check their
+fields against them, and the config schema (workflow/schemas/config.schema.yaml) states
+the same bounds: tests/test_ranges.py fails when the schema and the tables disagree, so a
+config that validates never gives runs that exit with bad input. `DEFAULTS` holds the
+defaults of the run parameters that are not numerics (those are `solver.numerics.Numerics`).
 
 A new numerics setting is one line in `NUMERICS` (and its field in `Numerics`).
 """
@@ -59,6 +61,17 @@ class Range:
 POSITIVE = Range(0, lo_open=True)
 NONNEGATIVE = Range(0)
 
+#: Longest run time t_f: 200 times the paper's 500.
+T_MAX = 1e5
+#: Shortest final chord C of a slack sail (the membrane's length is 2).
+CHORD_MIN = 0.1
+#: Most time steps of a run (t_f / dt, or t_f / dt_max for adaptive steps), and most
+#: adaptive steps between two saved frames (save_dt / dt_min).
+MAX_STEPS = 10 ** 7
+#: Most saved frames of a run (t_f / save_dt), and most memory they may take.
+MAX_FRAMES = 10 ** 6
+MAX_FRAME_MEMORY = 2 * 2 ** 30
+
 #: Fields of `solver.numerics.Numerics` (config key `numerics`, CLI flags --m, --dt, ...).
 NUMERICS = {
     # tested from 13 to 129 nodes (tests, docs/convergence.md); at 513 the Newton solve of
@@ -81,13 +94,65 @@ PARAMETERS = {
     "R1": POSITIVE,
     "R3": NONNEGATIVE,
     "T0": NONNEGATIVE,
-    "A": Range(-90, 90, lo_open=True, hi_open=True),     # degrees
+    "A": Range(0, 90, hi_open=True),                     # degrees; Theta -> -A
     "bump": Range(-1, 1),
     "tack_time": POSITIVE,
     "xi": Range(-0.43, 0.43, lo_open=True, hi_open=True),
     "sigma": NONNEGATIVE,
-    "chord": Range(0, 2, lo_open=True),                  # 2: no slack
+    # 2: no slack; the paper goes down to 1.5, and below ~1e-30 the ends coincide in
+    # floating point
+    "chord": Range(CHORD_MIN, 2),
     "t_i": NONNEGATIVE,
-    "t_f": POSITIVE,
+    "t_f": Range(0, T_MAX, lo_open=True),
+    "eta": POSITIVE,                                     # time scale of the steady ramp
     "checkpoint_every": POSITIVE,
 }
+
+
+@dataclass(frozen=True)
+class RunDefaults:
+    """Defaults of the run parameters (the numerics' are `solver.numerics.Numerics`)."""
+    t_i: float = 5.0               # start of the tack (sec. 4)
+    eta: float = 5.0               # ramp time scale of eq. (13), eq:transientVartheta
+    steady_R1: float = 0.1         # membrane mass during the steady ramp
+    steady_t_f: float = 40.0       # end of the steady ramp
+    tack_t_f: float = 500.0        # end of a tack run
+    checkpoint_every: float = 120.0    # wall-clock seconds between checkpoints
+
+
+DEFAULTS = RunDefaults()
+
+
+def frame_bytes(m):
+    """Memory one saved frame takes while a run holds it, overestimated: the frame's dict
+    and 13 numbers, its four m-vectors (x, y, p, gamma), their stacked copy and the file
+    image written at the end."""
+    return 2000 + 3 * 4 * 8 * m
+
+
+def run_size_problem(t_span, save_dt, m, h, h_min=None):
+    """Why a run over `t_span` saving every `save_dt` with m nodes and steps of at least
+    `h` (dt, or dt_max for adaptive steps) is too large to run, or None. Adaptive runs
+    also give `h_min` (dt_min): the run loop lays out the trailing edge of up to
+    save_dt / dt_min steps at once.
+
+    The limits (MAX_STEPS, MAX_FRAMES, MAX_FRAME_MEMORY) are far above the paper's runs
+    (5e3 steps and frames, save_dt / dt_min = 1e5) and keep a run's memory bounded before
+    it starts. The message names the config keys (t_f, save_dt, dt, dt_max, dt_min)."""
+    steps = t_span / h
+    if steps > MAX_STEPS:
+        name = "dt_max" if h_min is not None else "dt"
+        return f"t_f / {name} = {steps:.3g} time steps, more than the limit {MAX_STEPS:.0e}"
+    if h_min is not None and min(save_dt, t_span) / h_min > MAX_STEPS:
+        return (f"save_dt / dt_min = {min(save_dt, t_span) / h_min:.3g} steps between saved "
+                f"frames, more than the limit {MAX_STEPS:.0e}")
+    frames = t_span / save_dt
+    if frames > MAX_FRAMES:
+        return (f"t_f / save_dt = {frames:.3g} saved frames, more than the limit "
+                f"{MAX_FRAMES:.0e}")
+    need = frames * frame_bytes(m)
+    if need > MAX_FRAME_MEMORY:
+        return (f"t_f / save_dt = {frames:.3g} saved frames of m = {m} nodes need about "
+                f"{need / 2**30:.3g} GiB, more than the limit "
+                f"{MAX_FRAME_MEMORY / 2**30:g} GiB")
+    return None

@@ -8,12 +8,13 @@ import time
 import numpy as np
 
 from . import checkpoint as ckpt
+from .ranges import DEFAULTS
 from .simulation import PhysicsFailure
 from .stepsize import GROW_MAX, StepController
 
 
 def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None,
-        checkpoint_every=120.0, meta=None):
+        checkpoint_every=DEFAULTS.checkpoint_every, meta=None):
     """Step `sim` to t_end, saving a frame at every t_start + k save_dt (and at t_end).
 
     Steps are error-controlled (`_adaptive`) unless sim.num.fixed_step, when they are

@@ -21,6 +21,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from solver import __version__, cli, simulation
+from solver.ranges import run_size_problem
 from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
@@ -278,15 +279,17 @@ def _fake_sim(seen, kind):
 # flag -> (lo, hi, lo_open, hi_open) as documented in --help and docs/interfaces.md, and
 # a band where validity is decided by the kinematics' spline or by overflow (skipped);
 # the run itself is replaced by a fake, so only the input checks are exercised
+#: --tf at m = 13 and --save-dt 0.1: saved frames of about 2000 + 96 m bytes each, at most 2 GiB
+TF_MAX_M13 = 0.1 * 2 * 2 ** 30 / (2000 + 96 * 13)
 STEADY_RANGES = {"--R1": (0, None, True, False), "--R3": (0, None, False, False),
-                 "--T0": (0, None, False, False), "--A": (-90, 90, True, True),
+                 "--T0": (0, None, False, False), "--A": (0, 90, False, True),
                  "--bump": (-1, 1, False, False), "--delta": (0, 5, True, False),
                  "--checkpoint-every": (0, None, True, False),
-                 "--tf": (0.05, 0.05 * 1e7, False, False)}
+                 "--tf": (0.05, TF_MAX_M13, False, False)}
 TACK_RANGES = {"--R1": (0, None, True, False), "--sigma": (0, None, False, False),
-               "--chord": (0, 2, True, False), "--ti": (0, 8, False, True),
+               "--chord": (0.1, 2, False, False), "--ti": (0, 8, False, True),
                "--xi": (-0.43, 0.43, True, True), "--tack-time": (0.05, None, False, False),
-               "--tf": (5, 0.05 * 1e7, True, False)}
+               "--tf": (5, TF_MAX_M13, True, False)}
 UNDECIDED = {"--sigma": lambda v: v > 1e6,            # spline fails somewhere in 4e6..1e8
              "--xi": lambda v: 0.4298 < abs(v) < 0.43,  # spline fails above ~0.42984
              "--tack-time": lambda v: v > 1e100}       # overflow of tack_time**2 ~ 1e154
@@ -383,7 +386,8 @@ def test_property_m(inputs, m):
 @given(dt=st.floats(min_value=1e-9, max_value=2.0), k=st.integers(1, 5))
 def test_property_dt_and_save_dt(inputs, dt, k):
     """--save-dt = k --dt is accepted for every dt in (0, 1] with at most 1e7 steps to
-    --tf 1; a larger dt or more steps is bad input naming the flag."""
+    --tf 1 and saved frames that fit the memory limit; a larger dt, more steps or more
+    frames is bad input naming the flag."""
     n = 1.0 / dt
     if abs(dt - 1.0) < 1e-9 or abs(n - 1e7) < 1e-2:
         return
@@ -398,6 +402,8 @@ def test_property_dt_and_save_dt(inputs, dt, k):
             assert_input_error(rc, err, "--dt")
         elif n > 1e7:
             assert_input_error(rc, err, "--tf / --dt")
+        elif run_size_problem(1.0, k * dt, 13, dt) is not None:
+            assert_input_error(rc, err, "--tf / --save-dt")
         else:
             assert rc == 0, (dt, k, err)
             assert seen["numerics"].dt == dt and out.exists()

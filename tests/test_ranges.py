@@ -219,3 +219,27 @@ def test_numerics_validate_rejects_exactly_outside_the_table(key):
             message = str(exc)
         # in range: at most a cross-field complaint (save_dt against dt), never this one
         assert message.startswith(f"{key} must be ") is (not rng.contains(v)), (key, v, message)
+
+
+# ----------------------------------------------------------------- kinematics
+
+KINEMATICS = {"A": ("Ramp", "Tack"), "eta": ("Ramp",), "tack_time": ("Tack",), "xi": ("Tack",),
+              "sigma": ("Tack",), "t_i": ("Tack",), "chord": ("Tack",)}
+
+
+@pytest.mark.parametrize("key", sorted(KINEMATICS))
+def test_kinematics_reject_exactly_outside_the_table(key):
+    from solver.kinematics import Ramp, Tack
+
+    rng = PARAMETERS[key]
+    make = {"Ramp": lambda **kw: Ramp(**({"A": 5.0} | kw)),
+            "Tack": lambda **kw: Tack(**({"A": 5.0, "tack_time": 10.0} | kw))}
+    for cls in KINEMATICS[key]:
+        for v in _probes(rng):
+            try:
+                make[cls](**{key: v})
+                message = ""
+            except (ValueError, ArithmeticError) as exc:
+                message = str(exc)
+            # in range: at most the spline's own complaint (|xi| near 0.43), never this one
+            assert message.startswith(f"{key} must be ") is (not rng.contains(v)), (cls, v, message)

@@ -67,7 +67,7 @@ $defs:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: number, exclusiveMinimum: 0, maximum: 2}
+        items: {type: number, minimum: 0.1, maximum: 2}
         default: [2]
   tack_grids:
     type: array
@@ -108,7 +108,7 @@ $defs:
       tack_time: {$ref: "#/$defs/tack_grid/properties/tack_time"}
       xi: {$ref: "#/$defs/tack_grid/properties/xi"}
       sigma: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0, maximum: 2}}
-      chord: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 2}}
+      chord: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0.1, maximum: 2}}
   resources:
     type: object
     additionalProperties: false

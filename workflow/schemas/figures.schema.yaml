@@ -81,4 +81,4 @@ $defs:
   tack_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
   xi: {type: number, exclusiveMinimum: -0.43, exclusiveMaximum: 0.43}
   sigma: {type: number, minimum: 0, maximum: 2}
-  chord: {type: number, exclusiveMinimum: 0, maximum: 2}
+  chord: {type: number, minimum: 0.1, maximum: 2}
