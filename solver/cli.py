@@ -400,7 +400,10 @@ def _dispatch(args):
         except io.ResultFileError as exc:
             raise InputError(str(exc)) from None
         from .files import plain
-        print(json.dumps(plain(summarize(res)), allow_nan=False))
+        try:
+            print(json.dumps(plain(summarize(res)), allow_nan=False), flush=True)
+        except BrokenPipeError:     # `summary F | head`: the reader has had enough
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
 
     num = _numerics(args)

@@ -111,3 +111,15 @@ def test_other_write_errors_stay_bugs(tmp_path, monkeypatch):
     monkeypatch.setattr(sio, "write_result", denied)
     with pytest.raises(OSError, match="injected"):
         run_cli(STEADY + ["--tf", "0.5", "-o", tmp_path / "r.h5"])
+
+
+def test_summary_into_a_closed_pipe_is_quiet(tmp_path):
+    """`python -m solver summary F | head -c 10`: no BrokenPipeError traceback."""
+    out = tmp_path / "s.h5"
+    rc, err = run_cli(STEADY + ["--tf", "0.5", "-o", out])
+    assert rc == 0, err
+    proc = subprocess.Popen([sys.executable, "-m", "solver", "summary", str(out)], cwd=REPO,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()               # the reader is gone before the summary is printed
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=120) == 0 and err == "", err
