@@ -298,6 +298,17 @@ def _flag_names(message):
                   message)
 
 
+def _check_named(out, kind, num, **params):
+    """A result path that names parameters (as the workflow's do) names this run's."""
+    from .numerics import numerics_attrs
+    from .runname import mismatch
+
+    wrong = mismatch(out, numerics_attrs(num) | params, kind)
+    if wrong is not None:
+        raise InputError(f"-o: {out} is the path of another run ({wrong}; the run's from its "
+                         "flags" + (" and --initial)" if kind == "tack" else ")"))
+
+
 def _check_initial(path):
     """The --initial file: a readable, completed steady result with a usable last shape."""
     import numpy as np
@@ -314,6 +325,10 @@ def _check_initial(path):
     if a.get("status") != "completed":
         raise InputError(f"--initial: {path} is a steady run that did not complete "
                          f"(status {a.get('status')!r}: {a.get('status_reason', '')})")
+    from .runname import mismatch
+    wrong = mismatch(path, a, "steady")
+    if wrong is not None:
+        raise InputError(f"--initial: {path} is not the run its path names ({wrong})")
     for name in ("R3", "T0", "A"):
         v = a.get(name)
         if not PARAMETERS[name].contains(v):
@@ -410,6 +425,8 @@ def _dispatch(args):
     out = _check_output(args.output)
     if args.command == "steady":
         _check_steps(args.tf, num)
+        _check_named(out, "steady", num, R1=args.R1, R3=args.R3, T0=args.T0, A=args.A,
+                     t_f=args.tf)
     ckpt = None if args.no_checkpoint else (args.checkpoint or f"{out}.ckpt")
     if ckpt is not None:
         _check_output(ckpt, "--checkpoint")
@@ -447,6 +464,10 @@ def _run(args, num, restart):
     else:
         from .api import simulate_tack
         steady = _check_initial(args.initial)
+        a = steady.attrs
+        _check_named(args.output, "tack", num, R1=args.R1, R3=a["R3"], T0=a["T0"], A=a["A"],
+                     tack_time=args.tack_time, xi=args.xi, sigma=args.sigma, chord=args.chord,
+                     t_i=args.ti, t_f=args.tf)
         if num.fixed_step and args.tack_time < num.dt:
             raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
                              f"step --dt ({num.dt:g})")

@@ -11,6 +11,7 @@ import pandas as pd
 
 from ..files import atomic_path, plain
 from ..io import load
+from ..runname import mismatch
 
 #: Parameter columns of runs.csv, in order (docs/hdf5.md attribute names).
 TACK_PARAMS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord", "t_i", "t_f",
@@ -58,11 +59,15 @@ def _membership(sets):
 
 
 def _summaries(paths, kind, summarize):
-    """(path, summary) for each file, refusing a file of another kind."""
+    """(path, summary) for each file, refusing a file of another kind or one whose
+    parameters are not those its path names (a result copied onto another run's path)."""
     for p in paths:
         summary = summarize(p)
         if summary.get("kind", kind) != kind:
             raise ValueError(f"{p}: a {summary.get('kind')} run in the table of {kind} runs")
+        wrong = mismatch(p, summary, kind)
+        if wrong is not None:
+            raise ValueError(f"{p}: not the run its path names ({wrong})")
         yield p, summary
 
 
