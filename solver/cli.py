@@ -471,25 +471,13 @@ def _run(args, num, restart):
         if num.fixed_step and args.tack_time < num.dt:
             raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
                              f"step --dt ({num.dt:g})")
-        try:
-            import warnings
-
-            import numpy as np
-
-            from .kinematics import Tack
-            with warnings.catch_warnings(), np.errstate(all="ignore"):
-                warnings.simplefilter("ignore")
-                kin = Tack(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
-                           t_i=args.ti, chord=args.chord)
-                tt = np.linspace(0.0, args.tf, 257)
-                if not (np.all(np.isfinite(kin.te_position(tt)))
-                        and np.all(np.isfinite(kin.theta_ddot(tt)))
-                        and np.all(np.isfinite(kin.chord_ddot(tt)))):
-                    raise ValueError("non-finite trailing-edge motion")
-        except (ValueError, ArithmeticError) as exc:
+        from .kinematics import tack_problem
+        why = tack_problem(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
+                           t_i=args.ti, chord=args.chord, t_f=args.tf)
+        if why is not None:
             raise InputError(f"--xi/--sigma/--tack-time: no Theta(t) profile for xi = "
                              f"{args.xi:g}, sigma = {args.sigma:g}, tack time = "
-                             f"{args.tack_time:g} ({' '.join(str(exc).split())})") from None
+                             f"{args.tack_time:g} ({why})")
         if args.tf <= args.ti:
             raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
         _check_steps(args.tf, num)

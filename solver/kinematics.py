@@ -348,3 +348,24 @@ class Tack(_Kinematics):
         return {"A": self.A, "tack_time": self.tack_time, "xi": self.xi,
                 "sigma": self.sigma, "chord": self.C, "t_i": self.t_i, "t_s": self.t_s,
                 "tack_start": self.tack_start, "tack_end": self.tack_end}
+
+
+def tack_problem(A, tack_time, xi=0.0, sigma=0.0, t_i=DEFAULTS.t_i, chord=2.0,
+                 t_f=DEFAULTS.tack_t_f):
+    """Why no usable Theta(t) profile exists for these tack parameters (the appendix-A
+    spline fails, or the motion overflows on [0, t_f]), or None. Values outside
+    `solver.ranges.PARAMETERS` give their 'NAME must be ...' message."""
+    import warnings
+
+    try:
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")
+            kin = Tack(A, tack_time, xi=xi, sigma=sigma, t_i=t_i, chord=chord)
+            tt = np.linspace(0.0, t_f, 257)
+            if not (np.all(np.isfinite(kin.te_position(tt)))
+                    and np.all(np.isfinite(kin.theta_ddot(tt)))
+                    and np.all(np.isfinite(kin.chord_ddot(tt)))):
+                return "non-finite trailing-edge motion"
+    except (ValueError, ArithmeticError) as exc:
+        return " ".join(str(exc).split())
+    return None

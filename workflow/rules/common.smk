@@ -7,6 +7,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 # Snakemake puts the Snakefile's folder, the repository root, on sys.path
+from workflow.lib import configcheck
 from workflow.lib import flipmaps as fm
 from workflow.lib import runspec as rs
 from solver.flipmap import scan_values
@@ -14,6 +15,7 @@ from solver.flipmap import scan_values
 validate(config, schema="../schemas/config.schema.yaml")
 
 REPO = Path(workflow.basedir)
+configcheck.check(config, REPO)
 
 RES = config["results_dir"].rstrip("/")
 TAG = rs.numerics_tag(config["numerics"], config["steady"], config["tack"])
@@ -60,17 +62,6 @@ def _named_grids(key, grids, label, expand):
     return rs.unique(runs), labels
 
 
-def _check_times():
-    t_i, t_f = config["tack"]["t_i"], config["tack"]["t_f"]
-    for section in ("sweeps", "overshoot", "slack"):
-        for grid in config[section]:
-            longest = max(grid["tack_time"])
-            if t_f <= t_i + longest:
-                _config_error("tack.t_f", f"t_f = {t_f} must exceed t_i + tack_time = "
-                              f"{t_i + longest} of {section} grid {grid['name']!r}")
-
-
-_check_times()
 R1_STEADY = config["steady"]["R1"]
 SWEEP_RUNS, _sweep_labels = _named_grids("sweeps", config["sweeps"], "sweeps", rs.tack_grid)
 OVERSHOOT_RUNS, _overshoot_labels = _named_grids("overshoot", config["overshoot"], "overshoot",
@@ -121,9 +112,6 @@ def _load_figure_spec():
     path = Path(config["figures"]["spec"])
     if not path.is_absolute():
         path = REPO / path
-    if not path.exists():
-        logger.warning(f"figure spec {path} not found: no figure or movie targets")
-        return {}
     with open(path) as f:
         spec = yaml.safe_load(f) or {}
     try:
