@@ -110,6 +110,10 @@ def _ranged(flag, key):
     return conv
 
 
+def _text(key):
+    return PARAMETERS[key].text(key)
+
+
 def _add_numerics(p):
     g = p.add_argument_group("resolution (defaults from the convergence study, docs/convergence.md)")
     g.add_argument("--m", type=_ranged("--m", "m"), default=DEFAULTS.m,
@@ -162,15 +166,16 @@ def build_parser():
                        description="Ramp Theta(t) = -(1-exp(-(t/5)^3)) A from the flat membrane "
                                    "to --tf, then polish with a direct Newton solve of the steady "
                                    "wake-free equations (converged to 1e-11, docs/method.md).")
-    s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help="stretching rigidity R3 >= 0 (eq. (4), eq:membrane)")
-    s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help="pretension T0 >= 0 (eq. (4), eq:membrane)")
+    s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help=f"stretching rigidity {_text('R3')} (eq. (4), eq:membrane)")
+    s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help=f"pretension {_text('T0')} (eq. (4), eq:membrane)")
     s.add_argument("--A", type=_ranged("--A", "A"), required=True,
-                   help="angle of attack A in degrees, 0 <= A < 90 (Theta -> -A)")
+                   help=f"angle of attack A in degrees, {_text('A')} (Theta -> -A)")
     s.add_argument("--R1", type=_ranged("--R1", "R1"), default=RUN.steady_R1,
-                   help="membrane mass R1 > 0 during the ramp (does not affect the steady shape; "
+                   help=f"membrane mass {_text('R1')} during the ramp (does not affect the steady shape; "
                         f"default {RUN.steady_R1:g})")
     s.add_argument("--tf", type=_ranged("--tf", "t_f"), default=RUN.steady_t_f,
-                   help=f"end time of the ramp before the steady solve (default {RUN.steady_t_f:g})")
+                   help=f"end time of the ramp before the steady solve, {_text('t_f')} "
+                        f"(default {RUN.steady_t_f:g})")
     s.add_argument("--bump", type=_ranged("--bump", "bump"), default=0.0,
                    help="initial symmetric bump y = bump (1 - alpha^2); needed at A = 0 to leave the flat state (default 0)")
     s.add_argument("-o", "--output", required=True, help="output HDF5 file")
@@ -181,20 +186,20 @@ def build_parser():
                                    "Theta goes from -A to A over --tack-time starting at --ti "
                                    "(appendix A), optionally with overshoot --sigma and slack chord --chord.")
     t.add_argument("--initial", required=True, help="steady result file (python -m solver steady)")
-    t.add_argument("--R1", type=_ranged("--R1", "R1"), required=True, help="membrane mass R1 > 0 (eq. (4), eq:membrane)")
+    t.add_argument("--R1", type=_ranged("--R1", "R1"), required=True, help=f"membrane mass {_text('R1')} (eq. (4), eq:membrane)")
     t.add_argument("--tack-time", type=_ranged("--tack-time", "tack_time"), required=True,
-                   help="duration Delta t > 0 of the tack")
+                   help=f"duration Delta t of the tack, {_text('tack_time')}")
     t.add_argument("--xi", type=_ranged("--xi", "xi"), default=0.0,
-                   help="offset xi of the Theta(t) profile, |xi| < 0.43 (appendix A; default 0)")
+                   help=f"offset xi of the Theta(t) profile, {_text('xi')} (appendix A; default 0)")
     t.add_argument("--sigma", type=_ranged("--sigma", "sigma"), default=0.0,
-                   help="overshoot sigma >= 0 (appendix A; default 0)")
+                   help=f"overshoot {_text('sigma')} (appendix A; default 0)")
     t.add_argument("--chord", type=_ranged("--chord", "chord"), default=2.0,
-                   help="final chord C in [0.1, 2]; C < 2 is the slack sail of sec. 7 (default 2)")
+                   help=f"final chord C, {_text('chord')}; C < 2 is the slack sail of sec. 7 (default 2)")
     t.add_argument("--ti", type=_ranged("--ti", "t_i"), default=RUN.t_i,
                    help="start t_i of the tack (or of the chord shortening when --chord < 2; "
                         f"default {RUN.t_i:g})")
     t.add_argument("--tf", type=_ranged("--tf", "t_f"), default=RUN.tack_t_f,
-                   help=f"final time (default {RUN.tack_t_f:g})")
+                   help=f"final time, {_text('t_f')} (default {RUN.tack_t_f:g})")
     t.add_argument("-o", "--output", required=True, help="output HDF5 file")
     _add_numerics(t)
 

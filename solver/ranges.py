@@ -48,6 +48,18 @@ class Range:
             raise ValueError(f"{name} must be {why}")
         return value
 
+    def text(self, name):
+        """The range as written in help texts: 'R3 >= 0', '0.1 <= chord <= 2'."""
+        lo = None if self.lo is None else f"{self.lo:g} {'<' if self.lo_open else '<='} "
+        hi = None if self.hi is None else f" {'<' if self.hi_open else '<='} {self.hi:g}"
+        if lo is not None and hi is not None and self.lo == -self.hi and self.lo_open == self.hi_open:
+            return f"|{name}|{hi}"
+        if lo is None:
+            return f"{name}{hi or ''}"
+        if hi is None:
+            return f"{name} {'>' if self.lo_open else '>='} {self.lo:g}"
+        return f"{lo}{name}{hi}"
+
     def schema(self):
         """The same range as JSON-schema keywords (as written in the config schema)."""
         out = {"type": "integer" if self.integer else "number"}

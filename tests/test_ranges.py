@@ -243,3 +243,15 @@ def test_kinematics_reject_exactly_outside_the_table(key):
                 message = str(exc)
             # in range: at most the spline's own complaint (|xi| near 0.43), never this one
             assert message.startswith(f"{key} must be ") is (not rng.contains(v)), (cls, v, message)
+
+
+def test_help_texts_state_the_table():
+    assert PARAMETERS["R3"].text("R3") == "R3 >= 0"
+    assert PARAMETERS["R1"].text("R1") == "R1 > 0"
+    assert PARAMETERS["A"].text("A") == "0 <= A < 90"
+    assert PARAMETERS["xi"].text("xi") == "|xi| < 0.43"
+    assert PARAMETERS["chord"].text("chord") == "0.1 <= chord <= 2"
+    assert Range(hi=1).text("v") == "v <= 1"
+    helps = {a.dest: a.help for a in cli.build_parser()._subparsers._group_actions[0]
+             .choices["tack"]._actions}
+    assert "0.1 <= chord <= 2" in helps["chord"] and "0 < t_f <= 100000" in helps["tf"]
