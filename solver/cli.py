@@ -163,7 +163,7 @@ def build_parser():
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser("steady", help="steady shape: ramp of eq. (13), eq:transientVartheta, from the flat state, then a direct steady solve",
-                       description="Ramp Theta(t) = -(1-exp(-(t/5)^3)) A from the flat membrane "
+                       description=f"Ramp Theta(t) = -(1-exp(-(t/{RUN.eta:g})^3)) A from the flat membrane "
                                    "to --tf, then polish with a direct Newton solve of the steady "
                                    "wake-free equations (converged to 1e-11, docs/method.md).")
     s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help=f"stretching rigidity {_text('R3')} (eq. (4), eq:membrane)")
