@@ -2,11 +2,13 @@
 
 Exit status: 0 on success (also when the physics failed: the run is then stored with
 status 'failed'), 2 for bad input (one line naming the parameter; nothing is written),
-1 for an unexpected error (a bug). `batch` returns the largest status of its runs.
+3 when the output cannot be written (a full disk: one line; no partial file, and the
+checkpoint is kept), 1 for an unexpected error (a bug). `batch` returns the largest
+status of its runs.
 """
 import argparse
+import errno
 import json
-import math
 import os
 import re
 import shlex
@@ -15,8 +17,8 @@ import tempfile
 import traceback
 from pathlib import Path
 
-from .numerics import SHEDDING, WAKE_SAVE_DT, Numerics
-from .ranges import NUMERICS, PARAMETERS
+from .numerics import SHEDDING, Numerics
+from .ranges import DEFAULTS as RUN, NUMERICS, PARAMETERS, run_size_problem
 
 DEFAULTS = Numerics()
 
@@ -25,9 +27,13 @@ class InputError(Exception):
     """Bad user input: reported as one line, exit status 2."""
 
 
-#: Most time steps a run may ask for (--tf / --dt): far above the paper's 5e4, far below
-#: what would exhaust memory in the precomputed trailing-edge grid.
-MAX_STEPS = 10 ** 7
+class OutputError(Exception):
+    """The result or checkpoint could not be written (a full disk): one line, exit status 3."""
+
+
+EXIT_OUTPUT = 3
+#: Write errors of the machine, not of the program: a full disk or quota, a failing disk.
+DISK_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -104,6 +110,10 @@ def _ranged(flag, key):
     return conv
 
 
+def _text(key):
+    return PARAMETERS[key].text(key)
+
+
 def _add_numerics(p):
     g = p.add_argument_group("resolution (defaults from the convergence study, docs/convergence.md)")
     g.add_argument("--m", type=_ranged("--m", "m"), default=DEFAULTS.m,
@@ -139,9 +149,9 @@ def _add_numerics(p):
                    default=DEFAULTS.save_dt,
                    help=f"interval between saved steps, a multiple of --dt (default {DEFAULTS.save_dt})")
     g.add_argument("--wake-save-dt", type=_ranged("--wake-save-dt", "wake_save_dt"),
-                   default=WAKE_SAVE_DT,
+                   default=RUN.wake_save_dt,
                    help="interval between saved snapshots of the free sheet (group "
-                        f"/wake_snapshots, docs/hdf5.md; 0: none; default {WAKE_SAVE_DT:g})")
+                        f"/wake_snapshots, docs/hdf5.md; 0: none; default {RUN.wake_save_dt:g})")
     g.add_argument("--shedding", choices=SHEDDING, default=DEFAULTS.shedding,
                    help="model of the vorticity shed in the current step: 'point' (one blob at "
                         "the trailing edge) or 'segment' (a uniform segment behind it, less "
@@ -152,7 +162,8 @@ def _add_numerics(p):
                    help="checkpoint file (default: OUTPUT.ckpt); if it exists and matches the "
                         "parameters, the run resumes from it; removed when the run ends")
     c.add_argument("--checkpoint-every", type=_ranged("--checkpoint-every", "checkpoint_every"),
-                   default=120.0, help="wall-clock seconds between checkpoints (default 120)")
+                   default=RUN.checkpoint_every,
+                   help=f"wall-clock seconds between checkpoints (default {RUN.checkpoint_every:g})")
     c.add_argument("--no-checkpoint", action="store_true", help="do not write checkpoints")
 
 
@@ -164,17 +175,19 @@ def build_parser():
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser("steady", help="steady shape: ramp of eq. (13), eq:transientVartheta, from the flat state, then a direct steady solve",
-                       description="Ramp Theta(t) = -(1-exp(-(t/5)^3)) A from the flat membrane "
+                       description=f"Ramp Theta(t) = -(1-exp(-(t/{RUN.eta:g})^3)) A from the flat membrane "
                                    "to --tf, then polish with a direct Newton solve of the steady "
                                    "wake-free equations (converged to 1e-11, docs/method.md).")
-    s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help="stretching rigidity R3 >= 0 (eq. (4), eq:membrane)")
-    s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help="pretension T0 >= 0 (eq. (4), eq:membrane)")
+    s.add_argument("--R3", type=_ranged("--R3", "R3"), required=True, help=f"stretching rigidity {_text('R3')} (eq. (4), eq:membrane)")
+    s.add_argument("--T0", type=_ranged("--T0", "T0"), required=True, help=f"pretension {_text('T0')} (eq. (4), eq:membrane)")
     s.add_argument("--A", type=_ranged("--A", "A"), required=True,
-                   help="angle of attack A in degrees, |A| < 90 (Theta -> -A)")
-    s.add_argument("--R1", type=_ranged("--R1", "R1"), default=0.1,
-                   help="membrane mass R1 > 0 during the ramp (does not affect the steady shape; default 0.1)")
-    s.add_argument("--tf", type=_ranged("--tf", "t_f"), default=40.0,
-                   help="end time of the ramp before the steady solve (default 40)")
+                   help=f"angle of attack A in degrees, {_text('A')} (Theta -> -A)")
+    s.add_argument("--R1", type=_ranged("--R1", "R1"), default=RUN.steady_R1,
+                   help=f"membrane mass {_text('R1')} during the ramp (does not affect the steady shape; "
+                        f"default {RUN.steady_R1:g})")
+    s.add_argument("--tf", type=_ranged("--tf", "t_f"), default=RUN.steady_t_f,
+                   help=f"end time of the ramp before the steady solve, {_text('t_f')} "
+                        f"(default {RUN.steady_t_f:g})")
     s.add_argument("--bump", type=_ranged("--bump", "bump"), default=0.0,
                    help="initial symmetric bump y = bump (1 - alpha^2); needed at A = 0 to leave the flat state (default 0)")
     s.add_argument("-o", "--output", required=True, help="output HDF5 file")
@@ -185,19 +198,20 @@ def build_parser():
                                    "Theta goes from -A to A over --tack-time starting at --ti "
                                    "(appendix A), optionally with overshoot --sigma and slack chord --chord.")
     t.add_argument("--initial", required=True, help="steady result file (python -m solver steady)")
-    t.add_argument("--R1", type=_ranged("--R1", "R1"), required=True, help="membrane mass R1 > 0 (eq. (4), eq:membrane)")
+    t.add_argument("--R1", type=_ranged("--R1", "R1"), required=True, help=f"membrane mass {_text('R1')} (eq. (4), eq:membrane)")
     t.add_argument("--tack-time", type=_ranged("--tack-time", "tack_time"), required=True,
-                   help="duration Delta t > 0 of the tack")
+                   help=f"duration Delta t of the tack, {_text('tack_time')}")
     t.add_argument("--xi", type=_ranged("--xi", "xi"), default=0.0,
-                   help="offset xi of the Theta(t) profile, |xi| < 0.43 (appendix A; default 0)")
+                   help=f"offset xi of the Theta(t) profile, {_text('xi')} (appendix A; default 0)")
     t.add_argument("--sigma", type=_ranged("--sigma", "sigma"), default=0.0,
-                   help="overshoot sigma >= 0 (appendix A; default 0)")
+                   help=f"overshoot {_text('sigma')} (appendix A; default 0)")
     t.add_argument("--chord", type=_ranged("--chord", "chord"), default=2.0,
-                   help="final chord C in (0, 2]; C < 2 is the slack sail of sec. 7 (default 2)")
-    t.add_argument("--ti", type=_ranged("--ti", "t_i"), default=5.0,
-                   help="start t_i of the tack (or of the chord shortening when --chord < 2; default 5)")
-    t.add_argument("--tf", type=_ranged("--tf", "t_f"), default=500.0,
-                   help="final time (default 500)")
+                   help=f"final chord C, {_text('chord')}; C < 2 is the slack sail of sec. 7 (default 2)")
+    t.add_argument("--ti", type=_ranged("--ti", "t_i"), default=RUN.t_i,
+                   help="start t_i of the tack (or of the chord shortening when --chord < 2; "
+                        f"default {RUN.t_i:g})")
+    t.add_argument("--tf", type=_ranged("--tf", "t_f"), default=RUN.tack_t_f,
+                   help=f"final time, {_text('t_f')} (default {RUN.tack_t_f:g})")
     t.add_argument("-o", "--output", required=True, help="output HDF5 file")
     _add_numerics(t)
 
@@ -240,8 +254,7 @@ def _numerics(args):
                         shedding=args.shedding, absorb=args.absorb, wrinkling=args.wrinkling,
                         **chosen).validate()
     except ValueError as exc:
-        msg = str(exc).replace("_", "-").replace(" dt (", " --dt (")
-        raise InputError(f"--{msg}") from None
+        raise InputError(_flag_names(str(exc))) from None
 
 
 def _check_output(path, flag="-o"):
@@ -249,7 +262,14 @@ def _check_output(path, flag="-o"):
     nothing and leaves nothing behind (folders are only created when the result is)."""
     if not str(path).strip():
         raise InputError(f"{flag}: empty path")
-    out = Path(path)
+    try:
+        return _writable(Path(path), path, flag)
+    except OSError as exc:      # a name too long for the file system, a loop of links, ...
+        short = str(path) if len(str(path)) < 80 else f"{str(path)[:60]}..."
+        raise InputError(f"{flag}: cannot use {short} ({exc.strerror})") from None
+
+
+def _writable(out, path, flag):
     if out.is_dir():
         raise InputError(f"{flag}: {path} is a directory")
     if out.exists() and not os.access(out, os.W_OK):
@@ -261,6 +281,12 @@ def _check_output(path, flag="-o"):
         parent = parent.parent
     if not parent.is_dir():
         raise InputError(f"{flag}: {path} cannot be created ({parent} is not a folder)")
+    name_max = os.pathconf(parent, "PC_NAME_MAX")
+    # the file is first written as .NAME.XXXXXXXX.tmp (solver.files.atomic_path)
+    longest = name_max - len("..XXXXXXXX.tmp")
+    if len(os.fsencode(out.name)) > longest:
+        raise InputError(f"{flag}: file name {out.name[:40]}... is too long "
+                         f"({len(os.fsencode(out.name))} bytes; at most {longest})")
     try:   # a real probe: os.access says yes to root, and to read-only mounts
         with tempfile.TemporaryFile(dir=parent):
             pass
@@ -269,12 +295,36 @@ def _check_output(path, flag="-o"):
     return out
 
 
-def _check_steps(tf, dt, t0=0.0):
-    n = (tf - t0) / dt
-    if n < 1 - 1e-9:
-        raise InputError(f"--tf ({tf:g}) must be at least one time step --dt ({dt:g}) after t = {t0:g}")
-    if n > MAX_STEPS:
-        raise InputError(f"--tf / --dt = {n:.3g} time steps, more than the limit {MAX_STEPS:.0e}")
+def _check_steps(tf, num, t0=0.0):
+    """The run's steps and saved frames: at least one step, at most the limits of
+    `solver.ranges.run_size_problem` (checked before the run, so memory is never exhausted)."""
+    if num.fixed_step and (tf - t0) / num.dt < 1 - 1e-9:
+        raise InputError(f"--tf ({tf:g}) must be at least one time step --dt ({num.dt:g}) after t = {t0:g}")
+    if num.fixed_step:
+        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt)
+    else:
+        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt_max, num.dt_min)
+    if why is not None:
+        raise InputError(_flag_names(why))
+
+
+def _flag_names(message):
+    """A message naming config keys (t_f, dt, save_dt, ...) with the flags instead."""
+    keys = "|".join(sorted([*NUMERICS, "t_f"], key=len, reverse=True))
+    return re.sub(rf"\b({keys})\b",
+                  lambda k: "--tf" if k.group(1) == "t_f" else "--" + k.group(1).replace("_", "-"),
+                  message)
+
+
+def _check_named(out, kind, num, **params):
+    """A result path that names parameters (as the workflow's do) names this run's."""
+    from .numerics import numerics_attrs
+    from .runname import mismatch
+
+    wrong = mismatch(out, numerics_attrs(num) | params, kind)
+    if wrong is not None:
+        raise InputError(f"-o: {out} is the path of another run ({wrong}; the run's from its "
+                         "flags" + (" and --initial)" if kind == "tack" else ")"))
 
 
 def _check_initial(path):
@@ -293,15 +343,15 @@ def _check_initial(path):
     if a.get("status") != "completed":
         raise InputError(f"--initial: {path} is a steady run that did not complete "
                          f"(status {a.get('status')!r}: {a.get('status_reason', '')})")
-    for name, ok in (("R3", lambda v: v >= 0), ("T0", lambda v: v >= 0),
-                     ("A", lambda v: abs(v) < 90)):
+    from .runname import mismatch
+    wrong = mismatch(path, a, "steady")
+    if wrong is not None:
+        raise InputError(f"--initial: {path} is not the run its path names ({wrong})")
+    for name in ("R3", "T0", "A"):
         v = a.get(name)
-        try:
-            good = v is not None and math.isfinite(float(v)) and ok(float(v))
-        except (TypeError, ValueError):
-            good = False
-        if not good:
-            raise InputError(f"--initial: {path} has an invalid attribute {name} = {v!r}")
+        if not PARAMETERS[name].contains(v):
+            raise InputError(f"--initial: {path} has an invalid attribute {name} = {v!r} "
+                             f"({name} must be {PARAMETERS[name].problem(v).split(', got')[0]})")
     for name in ("x", "y"):
         arr = steady.series.get(name)
         if arr is None or np.ndim(arr) != 2 or np.shape(arr)[0] < 1:
@@ -321,6 +371,9 @@ def main(argv=None):
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except OutputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_OUTPUT
 
 
 #: Subcommands a batch may run.
@@ -357,6 +410,9 @@ def _batch(commands):
         except InputError as exc:
             print(f"error: {run}: {exc}", file=sys.stderr)
             status = 2
+        except OutputError as exc:
+            print(f"error: {run}: {exc}", file=sys.stderr)
+            status = EXIT_OUTPUT
         except SystemExit as exc:       # --help inside a command
             status = 0 if exc.code is None else exc.code if isinstance(exc.code, int) else 1
         except Exception:               # a bug in one run: report it, run the others
@@ -377,13 +433,18 @@ def _dispatch(args):
         except io.ResultFileError as exc:
             raise InputError(str(exc)) from None
         from .files import plain
-        print(json.dumps(plain(summarize(res)), allow_nan=False))
+        try:
+            print(json.dumps(plain(summarize(res)), allow_nan=False), flush=True)
+        except BrokenPipeError:     # `summary F | head`: the reader has had enough
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
 
     num = _numerics(args)
     out = _check_output(args.output)
-    if args.command == "steady" and num.fixed_step:
-        _check_steps(args.tf, num.dt)
+    if args.command == "steady":
+        _check_steps(args.tf, num)
+        _check_named(out, "steady", num, R1=args.R1, R3=args.R3, T0=args.T0, A=args.A,
+                     t_f=args.tf)
     ckpt = None if args.no_checkpoint else (args.checkpoint or f"{out}.ckpt")
     if ckpt is not None:
         _check_output(ckpt, "--checkpoint")
@@ -395,48 +456,15 @@ def _dispatch(args):
                 if fh.read(4) != b"PK\x03\x04":
                     raise InputError(f"--checkpoint: {ckpt} exists and is not a checkpoint "
                                      "file (refusing to overwrite it)")
-    restart = dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every,
-                   wake_save_dt=args.wake_save_dt)
-    if args.command == "steady":
-        from .api import simulate_steady
-        res = simulate_steady(args.R3, args.T0, args.A, R1=args.R1, tf=args.tf, numerics=num,
-                              bump=args.bump, progress=not args.quiet, **restart)
-    else:
-        from .api import simulate_tack
-        steady = _check_initial(args.initial)
-        if not 0.0 <= float(steady.attrs["A"]) < 90.0:
-            raise InputError(f"--initial: {args.initial} has A = {steady.attrs['A']:g}; "
-                             "a tack needs 0 <= A < 90 degrees")
-        if num.fixed_step and args.tack_time < num.dt:
-            raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
-                             f"step --dt ({num.dt:g})")
-        try:
-            import warnings
-
-            import numpy as np
-
-            from .kinematics import Tack
-            with warnings.catch_warnings(), np.errstate(all="ignore"):
-                warnings.simplefilter("ignore")
-                kin = Tack(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
-                           t_i=args.ti, chord=args.chord)
-                tt = np.linspace(0.0, args.tf, 257)
-                if not (np.all(np.isfinite(kin.te_position(tt)))
-                        and np.all(np.isfinite(kin.theta_ddot(tt)))
-                        and np.all(np.isfinite(kin.chord_ddot(tt)))):
-                    raise ValueError("non-finite trailing-edge motion")
-        except (ValueError, ArithmeticError) as exc:
-            raise InputError(f"--xi/--sigma/--tack-time: no Theta(t) profile for xi = "
-                             f"{args.xi:g}, sigma = {args.sigma:g}, tack time = "
-                             f"{args.tack_time:g} ({' '.join(str(exc).split())})") from None
-        if args.tf <= args.ti:
-            raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
-        if num.fixed_step:
-            _check_steps(args.tf, num.dt)
-        res = simulate_tack(steady, args.R1, args.tack_time, xi=args.xi, sigma=args.sigma,
-                            chord=args.chord, t_i=args.ti, tf=args.tf, numerics=num,
-                            progress=not args.quiet, initial_path=args.initial, **restart)
-    io.write_result(out, res)
+    try:
+        res = _run(args, num, dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every,
+                                        wake_save_dt=args.wake_save_dt))
+        io.write_result(out, res)
+    except OSError as exc:
+        if exc.errno not in DISK_ERRNOS:
+            raise
+        kept = f"; the checkpoint {ckpt} is kept" if ckpt and Path(ckpt).exists() else ""
+        raise OutputError(f"-o: cannot write {out} ({exc.strerror}){kept}") from None
     if ckpt is not None and Path(ckpt).exists():
         Path(ckpt).unlink()
     if not args.quiet:
@@ -444,3 +472,35 @@ def _dispatch(args):
         print(f"wrote {out}: status {a['status']}, t_reached {a['t_reached']:g}"
               + (f" ({a['status_reason']})" if a["status_reason"] else ""), file=sys.stderr)
     return 0
+
+
+def _run(args, num, restart):
+    """The checked run of a steady or tack command: its `solver.io.Result`."""
+    if args.command == "steady":
+        from .api import simulate_steady
+        res = simulate_steady(args.R3, args.T0, args.A, R1=args.R1, tf=args.tf, numerics=num,
+                              bump=args.bump, progress=not args.quiet, **restart)
+    else:
+        from .api import simulate_tack
+        steady = _check_initial(args.initial)
+        a = steady.attrs
+        _check_named(args.output, "tack", num, R1=args.R1, R3=a["R3"], T0=a["T0"], A=a["A"],
+                     tack_time=args.tack_time, xi=args.xi, sigma=args.sigma, chord=args.chord,
+                     t_i=args.ti, t_f=args.tf)
+        if num.fixed_step and args.tack_time < num.dt:
+            raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
+                             f"step --dt ({num.dt:g})")
+        from .kinematics import tack_problem
+        why = tack_problem(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
+                           t_i=args.ti, chord=args.chord, t_f=args.tf)
+        if why is not None:
+            raise InputError(f"--xi/--sigma/--tack-time: no Theta(t) profile for xi = "
+                             f"{args.xi:g}, sigma = {args.sigma:g}, tack time = "
+                             f"{args.tack_time:g} ({why})")
+        if args.tf <= args.ti:
+            raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
+        _check_steps(args.tf, num)
+        res = simulate_tack(steady, args.R1, args.tack_time, xi=args.xi, sigma=args.sigma,
+                            chord=args.chord, t_i=args.ti, tf=args.tf, numerics=num,
+                            progress=not args.quiet, initial_path=args.initial, **restart)
+    return res

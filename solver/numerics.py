@@ -9,10 +9,6 @@ from .ranges import NUMERICS
 
 SHEDDING = ("point", "segment")
 
-#: Interval between the saved snapshots of the free sheet (file group /wake_snapshots);
-#: an output setting, not part of the numerics.
-WAKE_SAVE_DT = 1.0
-
 
 @dataclass
 class Numerics:
