@@ -8,7 +8,6 @@ file is reported by `load` / `read_attrs` as one `ResultFileError` line, never a
 import hashlib
 import json
 import platform
-import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,6 +17,7 @@ import numpy as np
 
 from . import __version__
 from .files import atomic_path, plain
+from .version import git_commit, git_dirty
 
 SCHEMA_VERSION = 1
 
@@ -29,33 +29,6 @@ SERIES_2D = ("x", "y", "p", "gamma")
 
 class ResultFileError(Exception):
     """A result file that is missing, truncated, corrupt or not of the expected kind."""
-
-
-def _git(*args):
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(["git", "--no-optional-locks", "-C", str(here), *args],
-                             capture_output=True, text=True, timeout=10)
-        if out.returncode == 0:
-            return out.stdout
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return None
-
-
-def git_commit():
-    """Commit of the source tree the package runs from ('unknown' outside git)."""
-    out = _git("rev-parse", "HEAD")
-    return out.strip() if out else "unknown"
-
-
-def git_dirty():
-    """1 when the solver package differs from the recorded commit, 0 when not, -1 unknown."""
-    here = Path(__file__).resolve().parent
-    out = _git("status", "--porcelain", "--untracked-files=no", "--", str(here))
-    if out is None:
-        return -1
-    return int(bool(out.strip()))
 
 
 def provenance():
