@@ -16,10 +16,11 @@ import h5py
 import numpy as np
 
 from . import __version__
+from .dimensions import is_bookkeeping, label
 from .files import atomic_path, plain
 from .version import git_commit, git_dirty
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2   # 2: dimension scales, units and long names (docs/hdf5.md)
 
 # Per-saved-step datasets, in the order documented in docs/hdf5.md.
 SERIES_1D = ("t", "lift", "drag", "lift_noLES", "drag_noLES", "theta", "chord",
@@ -93,6 +94,7 @@ def write_result(path, result):
                 e = f.create_group("extra")
                 for name, arr in result.extra.items():
                     _dataset(e, name, arr, _CHECK)
+            label(f, _CHECK)    # coordinates for netCDF readers (xarray)
             prov = f.create_group("provenance")
             for k, v in provenance().items():
                 prov.attrs[k] = _attr_value(v)
@@ -185,6 +187,17 @@ def read_provenance(path):
         raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
 
 
+def _arrays(group, skip=()):
+    """The result's datasets of a group (not the dimension scales that only label axes).
+    group[k], not group.items(): items() hides a link that no longer resolves (corruption)."""
+    out = {}
+    for k in group.keys():
+        v = group[k]
+        if isinstance(v, h5py.Dataset) and k not in skip and not is_bookkeeping(v):
+            out[k] = v[()]
+    return out
+
+
 def load(path):
     """Read a whole result file (read-only) into a `Result`.
 
@@ -199,10 +212,9 @@ def load(path):
             if "kind" not in attrs or "alpha" not in f or "t" not in f:
                 raise ResultFileError(f"{path}: not a solver result file (missing kind/alpha/t)")
             alpha = f["alpha"][()]
-            series = {k: f[k][()] for k in f.keys()
-                      if isinstance(f[k], h5py.Dataset) and k != "alpha"}
-            wake = {k: v[()] for k, v in f["wake"].items()} if "wake" in f else {}
-            extra = {k: v[()] for k, v in f["extra"].items()} if "extra" in f else {}
+            series = _arrays(f, skip=("alpha",))
+            wake = _arrays(f["wake"]) if "wake" in f else {}
+            extra = _arrays(f["extra"]) if "extra" in f else {}
     except ResultFileError:
         raise
     except Exception as exc:  # truncated/corrupt data: h5py raises OSError, KeyError, ...

@@ -43,6 +43,18 @@ def finish(proc, timeout=300):
     return out, err
 
 
+def _deref(f, value):
+    """Object references (dimension scales' DIMENSION_LIST, REFERENCE_LIST) as the names of
+    what they point to, which two files can share; other values unchanged."""
+    if isinstance(value, h5py.Reference):
+        return f[value].name
+    if isinstance(value, np.ndarray) and value.dtype.kind in "OV":
+        return repr(_deref(f, value.tolist()))
+    if isinstance(value, (list, tuple)):
+        return [_deref(f, v) for v in value]
+    return value
+
+
 def contents(path):
     """{dataset path: array} and {attribute owner/name: value} of a whole file."""
     data, attrs = {}, {}
@@ -51,7 +63,7 @@ def contents(path):
             if isinstance(obj, h5py.Dataset):
                 data[name] = obj[()]
             for k, v in obj.attrs.items():
-                attrs[f"{name}@{k}"] = v
+                attrs[f"{name}@{k}"] = _deref(f, v)
         for k, v in f.attrs.items():
             attrs[f"@{k}"] = v
         f.visititems(visit)
