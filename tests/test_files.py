@@ -80,11 +80,14 @@ def test_table_writer_is_atomic(tmp_path, monkeypatch):
     out = tmp_path / "tables" / "runs.csv"
     summary = {"kind": "tack", "R1": 1.0, "status": "completed"}
     df = write_runs_table(["a.h5"], out, summarize=lambda p: summary)
-    (src, dst), = seen["replace"]
+    (pq_src, pq_dst), (src, dst) = seen["replace"]      # the Parquet table first
     assert dst == str(out) and os.path.basename(src).startswith(".runs.csv.")
-    assert seen["fsync"] == [src]
+    assert pq_dst == str(out.with_suffix(".parquet"))
+    assert os.path.basename(pq_src).startswith(".runs.parquet.")
+    assert seen["fsync"] == [pq_src, src]
     back = pd.read_csv(out)
     assert list(back.columns) == list(df.columns) and back["R1"].tolist() == [1.0]
+    assert pd.read_parquet(pq_dst)["R1"].tolist() == [1.0]
 
 
 def test_table_writer_leaves_nothing_on_error(tmp_path, monkeypatch):
@@ -93,10 +96,12 @@ def test_table_writer_leaves_nothing_on_error(tmp_path, monkeypatch):
     def fail(self, *a, **k):
         raise Boom()
 
-    monkeypatch.setattr(pd.DataFrame, "to_csv", fail)
-    with pytest.raises(Boom):
-        write_runs_table(["a.h5"], out, summarize=lambda p: {"kind": "tack"})
-    assert list(tmp_path.iterdir()) == []
+    for method in ("to_csv", "to_parquet"):
+        with monkeypatch.context() as m:
+            m.setattr(pd.DataFrame, method, fail)
+            with pytest.raises(Boom):
+                write_runs_table(["a.h5"], out, summarize=lambda p: {"kind": "tack"})
+        assert list(tmp_path.iterdir()) == [], method
 
 
 @pytest.mark.parametrize("value, expected", [

@@ -1,6 +1,7 @@
 """solver.tables: runs.csv / steady.csv rows from result files."""
 import math
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -131,3 +132,49 @@ def test_result_files_are_opened_read_only(tack_files, tmp_path):
     before = [os.stat(p).st_mtime_ns for p in tack_files]
     tables.write_runs_table(list(tack_files), tmp_path / "runs.csv")
     assert [os.stat(p).st_mtime_ns for p in tack_files] == before
+
+
+def test_typed_tables_hold_numerics_and_provenance(tmp_path):
+    """runs.parquet beside runs.csv: the same rows, typed, with every numerics setting and
+    the version, commit and dirty flag of each file's /provenance."""
+    a = _result(tmp_path / "a.h5", "tack", **TACK, rtol=3e-5, shedding="segment", fixed_step=0,
+                newton_maxit=12)
+    b = _result(tmp_path / "b.h5", "tack", **{**TACK, "R1": 0.1}, rtol=1e-4,
+                shedding="point", fixed_step=1)
+    out = tmp_path / "runs.csv"
+    tables.write_runs_table([a, b], out, sets={a: "sweeps:paper"})
+    typed = pd.read_parquet(tmp_path / "runs.parquet")
+    csv = pd.read_csv(out)
+    assert list(typed.columns) == list(csv.columns) == list(tables.RUNS_COLUMNS)
+    assert {"rtol", "atol", "dt_max", "dt_min", "shedding", "delta0", "fixed_step", "m",
+            "version", "git_commit", "git_dirty"} <= set(typed.columns)
+    assert str(typed["m"].dtype) == "Int64" and str(typed["status"].dtype).startswith("string")
+    assert str(typed["sweep"].dtype) == "boolean" and typed["lift"].dtype == np.float64
+    assert list(typed["path"]) == [b, a]
+    assert list(typed["rtol"]) == [1e-4, 3e-5] and list(typed["shedding"]) == ["point", "segment"]
+    assert list(typed["fixed_step"]) == [True, False] and list(typed["sweep"]) == [False, True]
+    assert typed["newton_maxit"].isna().tolist() == [True, False]   # a missing value stays missing
+    assert typed["atol"].isna().all()                               # not in these files
+    for r in typed.itertuples():
+        prov = io.read_provenance(r.path)
+        assert (r.version, r.git_commit, r.git_dirty) == (prov["package"], prov["git_commit"],
+                                                          prov["git_dirty"])
+    for col in ("R1", "rtol", "lift", "y_dist", "m"):
+        assert np.allclose(typed[col].astype(float), csv[col], equal_nan=True), col
+    steady = tables.write_steady_table([_result(tmp_path / "s.h5", "steady", R1=0.1, R3=10.0,
+                                                T0=1.0, A=5.0, eta=5.0, steady_converged=1)],
+                                       tmp_path / "steady.csv")
+    back = pd.read_parquet(tmp_path / "steady.parquet")
+    assert list(back.columns) == list(steady.columns) == list(tables.STEADY_COLUMNS)
+    assert back["steady_converged"].tolist() == [1] and back["git_commit"].notna().all()
+
+
+def test_every_table_column_is_documented():
+    """docs/interfaces.md has one row per column of runs and steady (and no other)."""
+    text = (Path(__file__).resolve().parents[1] / "docs" / "interfaces.md").read_text()
+    section = text.split("### Columns of runs and steady")[1].split("\n## ")[0]
+    documented = set()
+    for line in section.splitlines():
+        if line.startswith("| `"):
+            documented |= set(re.findall(r"`([A-Za-z0-9_]+)`", line.split("|")[1]))
+    assert documented == set(tables.RUNS_COLUMNS) | set(tables.STEADY_COLUMNS)

@@ -1,16 +1,20 @@
-"""runs.csv and steady.csv: one CSV row per run.
+"""runs.csv and steady.csv (and the same tables typed, runs.parquet and steady.parquet):
+one row per run.
 
-`runs.csv` has one row per tack run, `steady.csv` one row per steady run; both are built
-from `solver.diagnostics.summarize(solver.io.load(path))` (keys in docs/interfaces.md).
-Result files are opened read-only. A file that cannot be read raises
+`runs` has one row per tack run, `steady` one row per steady run; both are built from
+`solver.diagnostics.summarize(solver.io.load(path))` and the file's provenance (columns in
+docs/interfaces.md). Result files are opened read-only. A file that cannot be read raises
 `solver.io.ResultFileError` naming it: a table is never built from a partial set.
 """
 import math
+from dataclasses import fields
+from pathlib import Path
 
 import pandas as pd
 
 from ..files import atomic_path, plain
-from ..io import load
+from ..io import load, read_provenance
+from ..numerics import Numerics
 
 #: Parameter columns of runs.csv, in order (docs/hdf5.md attribute names).
 TACK_PARAMS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord", "t_i", "t_f",
@@ -25,16 +29,45 @@ STEADY_RESULTS = ("status", "status_reason", "t_reached", "steady_converged", "y
                   "lift", "lift_noLES", "drag", "drag_noLES", "kappa_bar")
 #: Run sets a tack run can belong to (membership columns of runs.csv).
 SET_KINDS = ("sweep", "overshoot", "slack")
+#: Every numerical setting of a run (`solver.numerics.Numerics`), a column of both tables.
+NUMERICS_COLUMNS = tuple(f.name for f in fields(Numerics))
+#: Column -> key of the file's /provenance group it is read from.
+PROVENANCE = {"version": "package", "git_commit": "git_commit", "git_dirty": "git_dirty"}
 
-RUNS_COLUMNS = TACK_PARAMS + TACK_RESULTS + SET_KINDS + ("sets", "path")
-STEADY_COLUMNS = STEADY_PARAMS + STEADY_RESULTS + ("sets", "path")
+
+
+def _columns(params, results, sets=()):
+    """params, results, set columns, then the numerics settings not among params, provenance."""
+    return (params + results + sets + ("sets",)
+            + tuple(c for c in NUMERICS_COLUMNS if c not in params) + tuple(PROVENANCE) + ("path",))
+
+
+RUNS_COLUMNS = _columns(TACK_PARAMS, TACK_RESULTS, SET_KINDS)
+STEADY_COLUMNS = _columns(STEADY_PARAMS, STEADY_RESULTS)
+
+#: Types of the non-float columns (pandas nullable dtypes, so a missing value stays missing).
+STRING_COLUMNS = ("status", "status_reason", "flip", "sets", "shedding", "version",
+                  "git_commit", "path")
+INT_COLUMNS = ("m", "newton_maxit", "max_halvings", "steady_converged", "git_dirty")
+BOOL_COLUMNS = ("oscillating", "fixed_step") + SET_KINDS
+
+
+def typed(df):
+    """df with every column of its type: string, Int64, boolean, else float64."""
+    kinds = {**dict.fromkeys(STRING_COLUMNS, "string"), **dict.fromkeys(INT_COLUMNS, "Int64"),
+             **dict.fromkeys(BOOL_COLUMNS, "boolean")}
+    return df.astype({c: kinds.get(c, "float64") for c in df.columns})
 
 
 def summarize_file(path):
-    """Summary dict of one result file (`solver.diagnostics.summarize` of the loaded file)."""
+    """Summary dict of one result file (`solver.diagnostics.summarize` of the loaded file),
+    with the version, commit and dirty flag of its /provenance (PROVENANCE)."""
     from ..diagnostics import summarize
 
-    return summarize(load(path))
+    summary = summarize(load(path))
+    prov = read_provenance(path)
+    summary.update({col: prov[key] for col, key in PROVENANCE.items() if key in prov})
+    return summary
 
 
 def _cell(value):
@@ -43,9 +76,12 @@ def _cell(value):
 
 
 def row(summary, path, params, results, sets=""):
-    """One table row: the listed parameter and result keys of `summary` (NaN when absent)."""
+    """One table row: the listed parameter and result keys of `summary`, then the numerics
+    and provenance keys (NaN when absent)."""
     out = {k: _cell(summary.get(k)) for k in params + results}
     out["sets"] = sets
+    out.update({k: _cell(summary.get(k)) for k in NUMERICS_COLUMNS + tuple(PROVENANCE)
+                if k not in out})
     out["path"] = str(path)
     return out
 
@@ -79,7 +115,7 @@ def build_runs_table(paths, sets=None, summarize=summarize_file):
         r = row(summary, p, TACK_PARAMS, TACK_RESULTS, labels)
         r.update(_membership(labels))
         rows.append(r)
-    df = pd.DataFrame(rows, columns=list(RUNS_COLUMNS))
+    df = typed(pd.DataFrame(rows, columns=list(RUNS_COLUMNS)))
     return df.sort_values(list(TACK_PARAMS[:8]), kind="stable", ignore_index=True)
 
 
@@ -89,21 +125,28 @@ def build_steady_table(paths, sets=None, summarize=summarize_file):
     rows = []
     for p, summary in _summaries(paths, "steady", summarize):
         rows.append(row(summary, p, STEADY_PARAMS, STEADY_RESULTS, sets.get(str(p), "")))
-    df = pd.DataFrame(rows, columns=list(STEADY_COLUMNS))
+    df = typed(pd.DataFrame(rows, columns=list(STEADY_COLUMNS)))
     return df.sort_values(["R3", "A", "T0", "R1"], kind="stable", ignore_index=True)
 
 
+def parquet_of(out_csv):
+    """The typed table written beside a CSV table: runs.csv -> runs.parquet."""
+    return Path(out_csv).with_suffix(".parquet")
+
+
 def _write(df, out_csv):
-    with atomic_path(out_csv) as tmp:
-        df.to_csv(tmp, index=False)
+    # both or neither: each file appears only complete, the Parquet one first
+    with atomic_path(out_csv) as csv_tmp, atomic_path(parquet_of(out_csv)) as pq_tmp:
+        df.to_csv(csv_tmp, index=False)
+        df.to_parquet(pq_tmp, index=False)
     return df
 
 
 def write_runs_table(paths, out_csv, sets=None, summarize=summarize_file):
-    """Write runs.csv (atomically) and return its DataFrame."""
+    """Write runs.csv and runs.parquet beside it (atomically); return the DataFrame."""
     return _write(build_runs_table(paths, sets, summarize), out_csv)
 
 
 def write_steady_table(paths, out_csv, sets=None, summarize=summarize_file):
-    """Write steady.csv (atomically) and return its DataFrame."""
+    """Write steady.csv and steady.parquet beside it (atomically); return the DataFrame."""
     return _write(build_steady_table(paths, sets, summarize), out_csv)

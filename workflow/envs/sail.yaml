@@ -13,6 +13,7 @@ dependencies:
   - matplotlib==3.11.2
   - pandas==3.1.2
   - pyyaml==6.0.3
+  - pyarrow==26.0.1
   - imageio-ffmpeg==0.8.2
   - pip
   - pip:

@@ -26,6 +26,8 @@ TABLES = {
     "steady": f"{RES}/tables/steady.csv",
     "table1": f"{RES}/tables/table1.csv",
 }
+#: runs.csv and steady.csv typed (solver.tables.runs.parquet_of), written by the same rules.
+TYPED_TABLES = {"runs": f"{RES}/tables/runs.parquet", "steady": f"{RES}/tables/steady.parquet"}
 TABLE1_MD = f"{RES}/tables/table1.md"
 TABLE1_TEX = f"{RES}/tables/table1.tex"
 PAPER_CHECK = f"{RES}/paper_check.md"

@@ -1,4 +1,5 @@
-# Tables (results/tables), computed by solver/tables/: runs.csv, steady.csv (runs.py) and table1 (table1.py).
+# Tables (results/tables), computed by solver/tables/: runs.csv, steady.csv and the same typed,
+# runs.parquet, steady.parquet (runs.py), and table1 (table1.py).
 # Tables run on the submitting host (localrules), not as cluster jobs: they only read finished runs.
 
 
@@ -12,7 +13,8 @@ rule runs_table:
     input:
         [tack_path(s) for s in SET_RUNS],
     output:
-        report(TABLES["runs"], category="Tables"),
+        csv=report(TABLES["runs"], category="Tables"),
+        parquet=TYPED_TABLES["runs"],
     log:
         f"{LOGS}/tables/runs.log",
     params:
@@ -27,7 +29,8 @@ rule steady_table:
     input:
         [steady_path(s) for s in STEADY_RUNS],
     output:
-        report(TABLES["steady"], category="Tables"),
+        csv=report(TABLES["steady"], category="Tables"),
+        parquet=TYPED_TABLES["steady"],
     log:
         f"{LOGS}/tables/steady.log",
     params:
@@ -64,4 +67,5 @@ rule table1:
 rule tables:
     input:
         TABLES.values(),
+        TYPED_TABLES.values(),
         TABLE1_MD,

@@ -1,4 +1,4 @@
-"""Snakemake script: results/tables/runs.csv from every tack run of the preset (solver.tables)."""
+"""Snakemake script: results/tables/runs.csv and runs.parquet from every tack run (solver.tables)."""
 from _log import logged
 
 with logged(snakemake.log[0]):

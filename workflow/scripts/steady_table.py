@@ -1,4 +1,4 @@
-"""Snakemake script: results/tables/steady.csv from every steady run of the preset (solver.tables)."""
+"""Snakemake script: results/tables/steady.csv and steady.parquet from every steady run (solver.tables)."""
 from _log import logged
 
 with logged(snakemake.log[0]):
