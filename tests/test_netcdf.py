@@ -90,3 +90,64 @@ def test_extra_arrays_get_dimensions_without_coordinates(tmp_path):
         assert ds["table"].shape == (2, 7) and float(ds["s"]) == 1.0
     back = sio.load(tmp_path / "r.h5")
     assert set(back.extra) == {"table", "s"} and set(back.series) == {"t", "y"}
+
+
+@pytest.fixture(scope="module")
+def sweep_runs(runs, tmp_path_factory):
+    """Two tacks from the same steady shape: one to t_f = 3, one that stops at t = 2."""
+    d = tmp_path_factory.mktemp("sweep")
+    short = d / "R1=0.1_short.h5"
+    _solver("tack", "--initial", str(runs["steady"]), "--R1", "0.1", "--tack-time", "1",
+            "--xi", "-0.1", "--ti", "0.5", "--tf", "2", "--save-dt", "0.25", "-o", str(short))
+    return [str(runs["tack"]), str(short)]
+
+
+def test_sweep_dataset_holds_each_runs_own_series(sweep_runs, tmp_path):
+    from solver import diagnostics
+    from solver.tables.sweep import PARAMS, SERIES, write_sweep
+
+    out = tmp_path / "tables" / "sweep.nc"
+    names = write_sweep(sweep_runs, out)
+    assert names == ["tack", "R1=0.1_short"]
+    with xr.open_dataset(out, engine="h5netcdf") as ds:
+        assert ds["lift"].dims == ("run", "t") and list(ds["run"].values) == names
+        assert set(PARAMS) <= set(ds.coords) and set(SERIES) <= set(ds.data_vars)
+        for name, path in zip(names, sweep_runs):
+            run = ds.sel(run=name)
+            with h5py.File(path, "r") as f:
+                n = f["t"].shape[0]
+                assert np.array_equal(ds["t"].values[:n], f["t"][()])
+                for k in ("lift", "drag", "lift_noLES", "drag_noLES", "theta"):
+                    assert np.array_equal(run[k].values[:n], f[k][()]), (name, k)
+                y, x = f["y"][()], f["x"][()]
+                assert np.array_equal(run["y_te"].values[:n], y[:, -1])
+                assert np.array_equal(run["y_mid"].values[:n], diagnostics.y_mid(y))
+                assert np.array_equal(run["y_defl"].values[:n], diagnostics.y_defl(x, y))
+                assert np.isnan(run["lift"].values[n:]).all()      # after t_reached
+                for k in PARAMS:
+                    assert float(run[k]) == f.attrs[k], (name, k)
+                assert float(run["t_reached"]) == f.attrs["t_reached"]
+                assert str(run["status"].values) == f.attrs["status"]
+        assert ds.sizes["t"] == 13 and np.isnan(ds["lift"].sel(run="R1=0.1_short").values[9:]).all()
+        # the y_dist of the summary is the window mean of the per-frame proximity
+        res = sio.load(sweep_runs[0])
+        t, g = ds["t"].values, ds["proximity"].sel(run="tack").values
+        yd = diagnostics.y_dist(res.series["t"], res.series["x"], res.series["y"])
+        assert diagnostics._window_mean(t, g, 0.5 * t[-1]) == pytest.approx(yd, rel=1e-12)
+
+
+def test_sweep_dataset_refuses_other_time_grids_and_bad_files(sweep_runs, tmp_path):
+    from solver.tables.sweep import write_sweep
+
+    other = tmp_path / "other.h5"
+    res = sio.load(sweep_runs[0])
+    res.series["t"] = res.series["t"] * 1.5
+    sio.write_result(other, res)
+    out = tmp_path / "sweep.nc"
+    with pytest.raises(ValueError, match="other.h5: its saved times"):
+        write_sweep([sweep_runs[0], str(other)], out)
+    bad = tmp_path / "bad.h5"
+    bad.write_bytes(b"not hdf5")
+    with pytest.raises(sio.ResultFileError, match="bad.h5"):
+        write_sweep([sweep_runs[0], str(bad)], out)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.h5", "other.h5"]

@@ -28,6 +28,8 @@ TABLES = {
 }
 #: runs.csv and steady.csv typed (solver.tables.runs.parquet_of), written by the same rules.
 TYPED_TABLES = {"runs": f"{RES}/tables/runs.parquet", "steady": f"{RES}/tables/steady.parquet"}
+#: The sweep runs' time series in one netCDF-4 file (solver.tables.sweep; target `export`).
+SWEEP_NC = f"{RES}/tables/sweep.nc"
 TABLE1_MD = f"{RES}/tables/table1.md"
 TABLE1_TEX = f"{RES}/tables/table1.tex"
 PAPER_CHECK = f"{RES}/paper_check.md"

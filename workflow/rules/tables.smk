@@ -1,5 +1,5 @@
 # Tables (results/tables), computed by solver/tables/: runs.csv, steady.csv and the same typed,
-# runs.parquet, steady.parquet (runs.py), and table1 (table1.py).
+# runs.parquet, steady.parquet (runs.py), table1 (table1.py) and sweep.nc (sweep.py).
 # Tables run on the submitting host (localrules), not as cluster jobs: they only read finished runs.
 
 
@@ -7,6 +7,7 @@ localrules:
     runs_table,
     steady_table,
     make_table1,
+    sweep_dataset,
 
 
 rule runs_table:
@@ -69,3 +70,22 @@ rule tables:
         TABLES.values(),
         TYPED_TABLES.values(),
         TABLE1_MD,
+
+
+rule sweep_dataset:
+    input:
+        [tack_path(s) for s in SWEEP_RUNS],
+    output:
+        SWEEP_NC,
+    log:
+        f"{LOGS}/tables/sweep.log",
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/sweep_dataset.py"
+
+
+rule export:
+    input:
+        SWEEP_NC,
+        TYPED_TABLES.values(),
