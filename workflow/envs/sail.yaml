@@ -1,4 +1,6 @@
-# Software of every rule, for `snakemake --sdm conda`; the default (no --sdm) uses the
+# Third-party software of every rule, for `snakemake --sdm conda`; the project itself comes
+# from the checkout, which every job has on its PYTHONPATH (common.smk), so the env does not
+# depend on where it is built (a shared --conda-prefix). The default (no --sdm) uses the
 # environment snakemake runs in, where `python3 -m pip install -e ".[pipeline]"` put it.
 # Pinned to the versions the test suite passes with; pyproject.toml gives the lower bounds.
 channels:
@@ -15,6 +17,3 @@ dependencies:
   - pyyaml==6.0.3
   - pyarrow==26.0.1
   - imageio-ffmpeg==0.8.2
-  - pip
-  - pip:
-      - -e ../..

@@ -14,6 +14,10 @@ from solver.flipmap import scan_values
 validate(config, schema="../schemas/config.schema.yaml")
 
 REPO = Path(workflow.basedir)
+# Every job imports the project from this checkout, as PYTHONPATH: the conda env
+# (workflow/envs/sail.yaml) holds only third-party packages, and Snakemake drops an inherited
+# PYTHONPATH there. A prefix, not part of any rule's command, so finished runs stay current.
+shell.prefix(f"export PYTHONPATH={shlex.quote(str(REPO))}; set -euo pipefail; ")
 
 RES = config["results_dir"].rstrip("/")
 TAG = rs.numerics_tag(config["numerics"], config["steady"], config["tack"])
