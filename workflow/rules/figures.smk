@@ -34,7 +34,7 @@ rule movie:
         run=get_movie_input,
         source=module_source("figures.movies"),
     output:
-        f"{RES}/movies/{{movie}}.mp4",
+        report(f"{RES}/movies/{{movie}}.mp4", category="Movies", caption="../report/movie.rst"),
     log:
         f"{LOGS}/movies/{{movie}}.log",
     wildcard_constraints:
@@ -51,7 +51,7 @@ rule paper_check:
         reference=REFERENCE_INPUT,
         source=module_source("solver.tables.paper_check"),
     output:
-        report(PAPER_CHECK, category="Tables"),
+        report(PAPER_CHECK, category="Tables", caption="../report/paper_check.rst"),
     log:
         f"{LOGS}/paper_check.log",
     params:

@@ -60,7 +60,8 @@ rule flipmap_tables:
         transitions=[flipmap_tables_of(n)["transitions"] for n in FLIPMAPS],
         trials=[flipmap_tables_of(n)["trials"] for n in FLIPMAPS],
     output:
-        transitions=report(f"{RES}/tables/flipmap.csv", category="Flip-boundary maps"),
+        transitions=report(f"{RES}/tables/flipmap.csv", category="Flip-boundary maps",
+                           caption="../report/flipmap_table.rst"),
         trials=f"{RES}/tables/flipmap_trials.csv",
     log:
         f"{LOGS}/tables/flipmap.log",
@@ -76,7 +77,8 @@ rule flipmap_figure:
         reference=REFERENCE_INPUT,
         source=module_source("figures.flipmap"),
     output:
-        png=report(f"{RES}/figures/flipmap_{{map}}.png", category="Flip-boundary maps"),
+        png=report(f"{RES}/figures/flipmap_{{map}}.png", category="Flip-boundary maps",
+                   caption="../report/flipmap.rst"),
         pdf=f"{RES}/figures/flipmap_{{map}}.pdf",
     log:
         f"{LOGS}/figures/flipmap_{{map}}.log",

@@ -14,7 +14,7 @@ rule runs_table:
     input:
         [tack_path(s) for s in SET_RUNS],
     output:
-        csv=report(TABLES["runs"], category="Tables"),
+        csv=report(TABLES["runs"], category="Tables", caption="../report/runs.rst"),
         parquet=TYPED_TABLES["runs"],
     log:
         f"{LOGS}/tables/runs.log",
@@ -30,7 +30,7 @@ rule steady_table:
     input:
         [steady_path(s) for s in STEADY_RUNS],
     output:
-        csv=report(TABLES["steady"], category="Tables"),
+        csv=report(TABLES["steady"], category="Tables", caption="../report/steady.rst"),
         parquet=TYPED_TABLES["steady"],
     log:
         f"{LOGS}/tables/steady.log",
@@ -48,8 +48,8 @@ rule make_table1:
         reference=REFERENCE_INPUT,
         source=module_source("solver.tables.table1"),
     output:
-        csv=report(TABLES["table1"], category="Tables"),
-        md=report(TABLE1_MD, category="Tables"),
+        csv=report(TABLES["table1"], category="Tables", caption="../report/table1.rst"),
+        md=report(TABLE1_MD, category="Tables", caption="../report/table1.rst"),
         tex=TABLE1_TEX,
     log:
         f"{LOGS}/tables/table1.log",
