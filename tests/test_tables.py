@@ -172,9 +172,20 @@ def test_typed_tables_hold_numerics_and_provenance(tmp_path):
 def test_every_table_column_is_documented():
     """docs/interfaces.md has one row per column of runs and steady (and no other)."""
     text = (Path(__file__).resolve().parents[1] / "docs" / "interfaces.md").read_text()
-    section = text.split("### Columns of runs and steady")[1].split("\n## ")[0]
+    section = re.split(r"\n##+ ", text.split("### Columns of runs and steady")[1])[0]
     documented = set()
     for line in section.splitlines():
         if line.startswith("| `"):
             documented |= set(re.findall(r"`([A-Za-z0-9_]+)`", line.split("|")[1]))
     assert documented == set(tables.RUNS_COLUMNS) | set(tables.STEADY_COLUMNS)
+
+
+def test_typed_keeps_a_new_column_of_any_kind(tmp_path):
+    """A column the type lists do not name: a number column is float, text stays text."""
+    from solver.tables.runs import typed
+
+    df = typed(pd.DataFrame({"new_text": ["a", None], "new_number": [1, None],
+                             "flip": ["flipped", None]}))
+    assert df["new_number"].dtype == np.float64 and str(df["new_text"].dtype).startswith("string")
+    df.to_parquet(tmp_path / "t.parquet")
+    assert pd.read_parquet(tmp_path / "t.parquet")["new_text"].tolist()[0] == "a"

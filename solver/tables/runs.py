@@ -35,7 +35,6 @@ NUMERICS_COLUMNS = tuple(f.name for f in fields(Numerics))
 PROVENANCE = {"version": "package", "git_commit": "git_commit", "git_dirty": "git_dirty"}
 
 
-
 def _columns(params, results, sets=()):
     """params, results, set columns, then the numerics settings not among params, provenance."""
     return (params + results + sets + ("sets",)
@@ -53,10 +52,18 @@ BOOL_COLUMNS = ("oscillating", "fixed_step") + SET_KINDS
 
 
 def typed(df):
-    """df with every column of its type: string, Int64, boolean, else float64."""
+    """df with every column of its type: string, Int64, boolean, float64 for the other
+    numbers; a column not listed that holds something else gets the type pandas infers."""
     kinds = {**dict.fromkeys(STRING_COLUMNS, "string"), **dict.fromkeys(INT_COLUMNS, "Int64"),
              **dict.fromkeys(BOOL_COLUMNS, "boolean")}
-    return df.astype({c: kinds.get(c, "float64") for c in df.columns})
+
+    def kind(c):
+        if c in kinds:
+            return kinds[c]
+        numeric = pd.api.types.is_numeric_dtype(df[c]) or df[c].isna().all()
+        return "float64" if numeric else df[c].convert_dtypes().dtype
+
+    return df.astype({c: kind(c) for c in df.columns})
 
 
 def summarize_file(path):
