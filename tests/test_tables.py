@@ -189,3 +189,14 @@ def test_typed_keeps_a_new_column_of_any_kind(tmp_path):
     assert df["new_number"].dtype == np.float64 and str(df["new_text"].dtype).startswith("string")
     df.to_parquet(tmp_path / "t.parquet")
     assert pd.read_parquet(tmp_path / "t.parquet")["new_text"].tolist()[0] == "a"
+
+
+def test_read_table_reads_both_formats(tack_files, tmp_path):
+    from solver.tables.frame import column, read_table
+
+    tables.write_runs_table(list(tack_files), tmp_path / "runs.csv")
+    typed, csv = read_table(tmp_path / "runs.parquet"), read_table(tmp_path / "runs.csv")
+    assert str(typed["m"].dtype) == "Int64" and len(typed) == len(csv) == 2
+    for name in ("R1", "m", "newton_maxit", "lift"):      # a missing typed value is NaN
+        assert np.array_equal(column(typed, name), column(csv, name), equal_nan=True), name
+    assert read_table(tmp_path / "missing.parquet").empty

@@ -1,7 +1,8 @@
 """Reading a written table back: missing or empty files are empty tables.
 
 runs.parquet and steady.parquet keep their types (solver.tables.runs.typed); a CSV table
-(Table I, the flip maps, a table written by hand) gets the types pandas infers.
+(what the pipeline's figures, Table I and paper check read, or one written by hand) gets
+the types pandas infers, hence `column`.
 """
 from pathlib import Path
 
