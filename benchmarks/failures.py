@@ -33,7 +33,7 @@ from _machine import machine, write_block  # noqa: E402
 
 from solver.diagnostics import FAILURE_WINDOW, FOLD_TURN, failure_mechanism  # noqa: E402
 from solver.diagnostics import summarize  # noqa: E402
-from solver.io import ResultFileError, load  # noqa: E402
+from solver.io import ResultFileError, load, wake_at  # noqa: E402
 
 KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
 
@@ -81,8 +81,12 @@ def compare(settings):
     """Markdown table: the runs of each (label, folder) against those of the first."""
     runs = {}
     for label, folder in settings:
-        runs[label] = {tuple(float(res.attrs[k]) for k in KEYS): summarize(res)
-                       for _, res in tack_runs(folder)}
+        runs[label] = {}
+        for _, res in tack_runs(folder):
+            s = summarize(res)
+            if s["status"] == "failed" and not s.get("failure_mechanism"):
+                s["failure_mechanism"] = classify(res, FAILURE_WINDOW)[0]
+            runs[label][tuple(float(res.attrs[k]) for k in KEYS)] = s
     base_label = settings[0][0]
     base = runs[base_label]
     lines = [f"{len(base)} runs in `{base_label}`; the other settings against it, run by run.", "",
@@ -142,7 +146,11 @@ def figure(rows, path, per_class=2):
         for i, k in enumerate(range(max(0, t.size - 6), t.size)):
             a0.plot(S["x"][k], S["y"][k], "-", color=plt.cm.viridis(i / 5), lw=1,
                     label=f"t = {t[k]:.2f}" if k in (t.size - 6, t.size - 1) else None)
-        edge = rec["turn_alpha"]
+        if res.wake_snapshots:
+            w = wake_at(res, -1)
+            a0.scatter(w["x"], w["y"], s=4, c=np.sign(w["gamma"]), cmap="coolwarm",
+                       vmin=-1, vmax=1, lw=0, label=f"free sheet, t = {w['t']:.2f}")
+        edge = rec["prox_alpha"] if mech == "sheet contact" else rec["turn_alpha"]
         j = int(np.argmin(np.abs(res.alpha - edge))) if np.isfinite(edge) else 0
         xc, yc = S["x"][-1][j], S["y"][-1][j]
         a0.set_xlim(xc - 0.25, xc + 0.25)

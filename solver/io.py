@@ -8,7 +8,6 @@ file is reported by `load` / `read_attrs` as one `ResultFileError` line, never a
 import hashlib
 import json
 import platform
-import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,9 +16,11 @@ import h5py
 import numpy as np
 
 from . import __version__
+from .dimensions import is_bookkeeping, label
 from .files import atomic_path, plain
+from .version import git_commit, git_dirty
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2   # 2: dimension scales, units and long names (docs/hdf5.md)
 
 # Per-saved-step datasets, in the order documented in docs/hdf5.md.
 SERIES_1D = ("t", "lift", "drag", "lift_noLES", "drag_noLES", "theta", "chord",
@@ -31,33 +32,6 @@ SERIES_2D = ("x", "y", "p", "gamma")
 
 class ResultFileError(Exception):
     """A result file that is missing, truncated, corrupt or not of the expected kind."""
-
-
-def _git(*args):
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(["git", "--no-optional-locks", "-C", str(here), *args],
-                             capture_output=True, text=True, timeout=10)
-        if out.returncode == 0:
-            return out.stdout
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return None
-
-
-def git_commit():
-    """Commit of the source tree the package runs from ('unknown' outside git)."""
-    out = _git("rev-parse", "HEAD")
-    return out.strip() if out else "unknown"
-
-
-def git_dirty():
-    """1 when the solver package differs from the recorded commit, 0 when not, -1 unknown."""
-    here = Path(__file__).resolve().parent
-    out = _git("status", "--porcelain", "--untracked-files=no", "--", str(here))
-    if out is None:
-        return -1
-    return int(bool(out.strip()))
 
 
 def provenance():
@@ -131,6 +105,7 @@ def write_result(path, result):
                 e = f.create_group("extra")
                 for name, arr in result.extra.items():
                     _dataset(e, name, arr, _CHECK)
+            label(f, _CHECK)    # coordinates for netCDF readers (xarray)
             prov = f.create_group("provenance")
             for k, v in provenance().items():
                 prov.attrs[k] = _attr_value(v)
@@ -227,6 +202,17 @@ def read_provenance(path):
         raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
 
 
+def _arrays(group, skip=()):
+    """The result's datasets of a group (not the dimension scales that only label axes).
+    group[k], not group.items(): items() hides a link that no longer resolves (corruption)."""
+    out = {}
+    for k in group.keys():
+        v = group[k]
+        if isinstance(v, h5py.Dataset) and k not in skip and not is_bookkeeping(v):
+            out[k] = v[()]
+    return out
+
+
 def load(path):
     """Read a whole result file (read-only) into a `Result`.
 
@@ -241,12 +227,10 @@ def load(path):
             if "kind" not in attrs or "alpha" not in f or "t" not in f:
                 raise ResultFileError(f"{path}: not a solver result file (missing kind/alpha/t)")
             alpha = f["alpha"][()]
-            series = {k: f[k][()] for k in f.keys()
-                      if isinstance(f[k], h5py.Dataset) and k != "alpha"}
-            wake = {k: v[()] for k, v in f["wake"].items()} if "wake" in f else {}
-            extra = {k: v[()] for k, v in f["extra"].items()} if "extra" in f else {}
-            snaps = ({k: v[()] for k, v in f["wake_snapshots"].items()}
-                     if "wake_snapshots" in f else {})
+            series = _arrays(f, skip=("alpha",))
+            wake = _arrays(f["wake"]) if "wake" in f else {}
+            extra = _arrays(f["extra"]) if "extra" in f else {}
+            snaps = _arrays(f["wake_snapshots"]) if "wake_snapshots" in f else {}
     except ResultFileError:
         raise
     except Exception as exc:  # truncated/corrupt data: h5py raises OSError, KeyError, ...

@@ -16,6 +16,10 @@ validate(config, schema="../schemas/config.schema.yaml")
 
 REPO = Path(workflow.basedir)
 configcheck.check(config, REPO)
+# Every job imports the project from this checkout, as PYTHONPATH: the conda env
+# (workflow/envs/sail.yaml) holds only third-party packages, and Snakemake drops an inherited
+# PYTHONPATH there. A prefix, not part of any rule's command, so finished runs stay current.
+shell.prefix(f"export PYTHONPATH={shlex.quote(str(REPO))}; set -euo pipefail; ")
 
 RES = config["results_dir"].rstrip("/")
 TAG = rs.numerics_tag(config["numerics"], config["steady"], config["tack"])
@@ -28,6 +32,10 @@ TABLES = {
     "steady": f"{RES}/tables/steady.csv",
     "table1": f"{RES}/tables/table1.csv",
 }
+#: runs.csv and steady.csv typed (solver.tables.runs.parquet_of), written by the same rules.
+TYPED_TABLES = {"runs": f"{RES}/tables/runs.parquet", "steady": f"{RES}/tables/steady.parquet"}
+#: The sweep runs' time series in one netCDF-4 file (solver.tables.sweep; target `export`).
+SWEEP_NC = f"{RES}/tables/sweep.nc"
 TABLE1_MD = f"{RES}/tables/table1.md"
 TABLE1_TEX = f"{RES}/tables/table1.tex"
 PAPER_CHECK = f"{RES}/paper_check.md"

@@ -1,4 +1,5 @@
-# Tables (results/tables), computed by solver/tables/: runs.csv, steady.csv (runs.py) and table1 (table1.py).
+# Tables (results/tables), computed by solver/tables/: runs.csv, steady.csv and the same typed,
+# runs.parquet, steady.parquet (runs.py), table1 (table1.py) and sweep.nc (sweep.py).
 # Tables run on the submitting host (localrules), not as cluster jobs: they only read finished runs.
 
 
@@ -6,13 +7,15 @@ localrules:
     runs_table,
     steady_table,
     make_table1,
+    sweep_dataset,
 
 
 rule runs_table:
     input:
         [tack_path(s) for s in SET_RUNS],
     output:
-        report(TABLES["runs"], category="Tables"),
+        csv=report(TABLES["runs"], category="Tables", caption="../report/runs.rst"),
+        parquet=TYPED_TABLES["runs"],
     log:
         f"{LOGS}/tables/runs.log",
     params:
@@ -27,7 +30,8 @@ rule steady_table:
     input:
         [steady_path(s) for s in STEADY_RUNS],
     output:
-        report(TABLES["steady"], category="Tables"),
+        csv=report(TABLES["steady"], category="Tables", caption="../report/steady.rst"),
+        parquet=TYPED_TABLES["steady"],
     log:
         f"{LOGS}/tables/steady.log",
     params:
@@ -44,8 +48,8 @@ rule make_table1:
         reference=REFERENCE_INPUT,
         source=module_source("solver.tables.table1"),
     output:
-        csv=report(TABLES["table1"], category="Tables"),
-        md=report(TABLE1_MD, category="Tables"),
+        csv=report(TABLES["table1"], category="Tables", caption="../report/table1.rst"),
+        md=report(TABLE1_MD, category="Tables", caption="../report/table1.rst"),
         tex=TABLE1_TEX,
     log:
         f"{LOGS}/tables/table1.log",
@@ -64,4 +68,24 @@ rule table1:
 rule tables:
     input:
         TABLES.values(),
+        TYPED_TABLES.values(),
         TABLE1_MD,
+
+
+rule sweep_dataset:
+    input:
+        [tack_path(s) for s in SWEEP_RUNS],
+    output:
+        SWEEP_NC,
+    log:
+        f"{LOGS}/tables/sweep.log",
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/sweep_dataset.py"
+
+
+rule export:
+    input:
+        SWEEP_NC,
+        TYPED_TABLES.values(),
