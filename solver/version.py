@@ -44,6 +44,11 @@ def installed():
         return None, False
     if _editable_root(dist) == SOURCE_ROOT:
         return dist, True
+    # run from the checkout's root, the first metadata found is the checkout's own
+    # *.egg-info, left there by the editable build: the install's record may come later
+    for other in metadata.distributions(name=DISTRIBUTION):
+        if _editable_root(other) == SOURCE_ROOT:
+            return other, True
     try:
         here = Path(dist.locate_file("solver/__init__.py")).resolve()
     except (OSError, TypeError):

@@ -10,6 +10,8 @@ import pandas as pd
 import pytest
 import yaml
 
+import solver
+
 REPO = Path(__file__).resolve().parents[1]
 
 
@@ -62,10 +64,11 @@ def test_rules_run_with_only_pythonpath(bare_env):
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     runs = pd.read_parquet(res / "tables" / "runs.parquet")
     assert len(runs) == 4 and set(runs["status"]) <= {"completed", "failed"}
-    # the runs record this checkout's commit (the package is not installed: version unknown)
+    # the runs record this checkout's commit, and the version its install recorded (the venv
+    # sees that install's metadata, though not its import hook) or none
     head = subprocess.run(["git", "-C", str(REPO), "rev-parse", "HEAD"], capture_output=True,
                           text=True).stdout.strip()
     if (REPO / ".git").exists():
         assert set(runs["git_commit"]) == {head}
-    assert set(runs["version"]) == {"0+unknown"}
+    assert set(runs["version"]) <= {solver.__version__, "0+unknown"}
     assert (res / "tables" / "sweep.nc").stat().st_size > 0

@@ -37,6 +37,7 @@ def installed_as(monkeypatch):
     def install(dist):
         version.installed.cache_clear()
         monkeypatch.setattr(version.metadata, "distribution", lambda name: dist)
+        monkeypatch.setattr(version.metadata, "distributions", lambda name: [dist])
     yield install
     version.installed.cache_clear()
 

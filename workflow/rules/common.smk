@@ -259,10 +259,17 @@ def solver_shell(command):
     return f"python3 -m solver {command} > {{log}} 2>&1"
 
 
+#: Resources of one run where the config's `resources` names none (config/README.md).
+RESOURCE_DEFAULTS = {"steady": {"runtime": 60, "mem_mb": 2000},
+                     "tack": {"runtime": 720, "mem_mb": 4000},
+                     "flipmap": {"runtime": 600, "mem_mb": 1000}}
+
+
 def run_resources(kind, n_runs=1):
-    """Resources of a job of n_runs runs of one kind (config `resources`, the one place they
-    are set): the same memory, n_runs times the runtime of one run (they take turns)."""
-    res = dict(config["resources"][kind])
+    """Resources of a job of n_runs runs of one kind (config `resources`, else
+    RESOURCE_DEFAULTS): the same memory, n_runs times the runtime of one run (they take
+    turns)."""
+    res = {**RESOURCE_DEFAULTS[kind], **config.get("resources", {}).get(kind, {})}
     res["runtime"] = n_runs * res["runtime"]
     return res
 
