@@ -6,7 +6,7 @@ to t_f = 500 on one core, from the same steady shape, once with the default nume
 with fixed steps (dt = 0.01, point shedding). Prints one row per run, then the median and mean
 wall time of each mode; with --write, puts the table into docs/performance.md.
 
-    python benchmarks/sample_speed.py [--tf 500] [--write]
+    python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed] [--write]
 """
 import argparse
 import os
@@ -38,21 +38,24 @@ def sample():
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tf", type=float, default=500.0, help="final time of each tack (default 500)")
+    ap.add_argument("--modes", nargs="+", choices=("adaptive", "fixed"),
+                    default=["adaptive", "fixed"], help="which modes to run (default both)")
     ap.add_argument("--write", action="store_true", help="write the table into docs/performance.md")
     args = ap.parse_args()
+    modes = {m: num for m, num in MODES.items() if m.split()[0] in args.modes}
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     lines = [f"machine: {machine()}; t_f = {args.tf:g}", "",
              "| R1 | R3 | T0 | A | tack_time | xi | " + " | ".join(
-                 f"{m}: wall s, steps, class, y_dist" for m in MODES) + " |",
-             "|---|---|---|---|---|---|" + "---|" * len(MODES)]
+                 f"{m}: wall s, steps, class, y_dist" for m in modes) + " |",
+             "|---|---|---|---|---|---|" + "---|" * len(modes)]
     print(lines[0], flush=True)
-    steadies, walls = {}, {m: [] for m in MODES}
+    steadies, walls = {}, {m: [] for m in modes}
     for p in sample():
         key = (p["R3"], p["T0"], p["A"])
         if key not in steadies:
             steadies[key] = simulate_steady(*key, progress=False)
         cells = []
-        for mode, num in MODES.items():
+        for mode, num in modes.items():
             t0 = time.perf_counter()
             r = simulate_tack(steadies[key], R1=p["R1"], tack_time=p["tack_time"], xi=p["xi"],
                               tf=args.tf, numerics=num, progress=False)

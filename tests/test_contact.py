@@ -10,7 +10,7 @@ from solver.api import simulate_steady
 from solver.diagnostics import FOLD_TURN, failure_mechanism
 from solver.kinematics import Tack
 from solver.numerics import Numerics
-from solver.simulation import Simulation
+from solver.simulation import PhysicsFailure, Simulation
 
 NUM = Numerics(m=17, dt=0.02, save_dt=0.2, fixed_step=True)
 
@@ -81,6 +81,24 @@ def test_an_element_against_the_membrane_joins_the_bound_sheet(steady_shape, G, 
     assert sim.n_absorbed >= 1 and sim.gamma_absorbed >= abs(G) - 1e-15
     assert np.all(np.isfinite(sim.Z1))
     assert n0 > 0 and np.all(sim.gw[:sim.nw] != G)
+
+
+def test_a_collision_that_stops_the_run_survives_with_absorption(steady_shape):
+    """A strong element planted 0.02 panel lengths from the membrane near its trailing
+    edge: without absorption the solve fails within 50 steps (the bound sheet cannot
+    resolve it between the nodes); with absorption the run goes on, Kelvin to round-off."""
+    sim = _sim(steady_shape, NUM)
+    _plant(sim, 13, 1, 0.02, 4.0)
+    with pytest.raises(PhysicsFailure):
+        for _ in range(50):
+            sim.advance(NUM.dt)
+    num = replace(NUM, absorb=0.5)
+    sim = _sim(steady_shape, num)
+    _plant(sim, 13, 1, 0.02, 4.0)
+    for _ in range(100):
+        sim.advance(num.dt)
+        assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
+    assert sim.n_absorbed >= 1 and np.all(np.isfinite(sim.Z1))
 
 
 def test_absorption_changes_nothing_where_nothing_comes_close(steady_shape):
