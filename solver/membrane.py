@@ -280,3 +280,19 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
                     for c in range(n):
                         Jinv[r, c] += corr * sJ[c]
     return 1, total, njac, 0.0, 0j
+
+
+@jit
+def fold_record(Z, sa, T0, R3):
+    """(smallest tension T0 + R3 (sa - 1), largest turning angle between adjacent panels of
+    the node polyline Z, index of its node)."""
+    m = Z.size
+    tmin = np.inf
+    for i in range(m):
+        tmin = min(tmin, T0 + R3 * (sa[i] - 1.0))
+    best, jbest = -1.0, 1
+    for j in range(1, m - 1):
+        turn = abs(np.angle((Z[j + 1] - Z[j]) / (Z[j] - Z[j - 1])))
+        if turn > best:
+            best, jbest = turn, j
+    return tmin, best, jbest

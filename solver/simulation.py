@@ -16,9 +16,10 @@ import numpy as np
 from . import chebyshev as ch
 from .bound_sheet import sheet_velocity_at
 from .forces import forces
-from .membrane import FreeSheet, History, Phys, evaluate, make_work, newton, operators, rest_history
+from .membrane import (FreeSheet, History, Phys, evaluate, fold_record, make_work, newton,
+                       operators, rest_history)
 from .wake import (absorbed_elements, absorbed_history_offset, blob_radii, coarsen,
-                   membrane_proximity, wake_self_velocity, wake_velocity_at)
+                   nearest_beside, wake_self_velocity, wake_velocity_at)
 
 #: The tack's starting vortex sits this far downstream (in half-chords).
 STARTING_VORTEX_DISTANCE = 1.0e4
@@ -429,20 +430,18 @@ class Simulation:
         out = dict(prox_dist=np.nan, prox_alpha=np.nan, prox_t_shed=np.nan, prox_radius=np.nan)
         if nw == 0:
             return out
-        dist, where = np.empty(nw), np.empty(nw)
-        membrane_proximity(self.zw, nw, self.Z1, dist, where)
-        body = where < m - 1
-        if not body.any():
+        dist, where = self._pdist, self._pwhere
+        k = nearest_beside(self.zw, nw, self.Z1, dist, where)
+        if k < 0:
             return out
-        k = int(np.flatnonzero(body)[np.argmin(dist[body])])
-        d2 = np.empty(nw)
+        d2 = np.empty(1)
         n = self.num
-        blob_radii(self.zw, nw, self.Z1[-1], n.delta, n.taper, self.r0w, d2)
+        blob_radii(self.zw[k:k + 1], 1, self.Z1[-1], n.delta, n.taper, self.r0w[k:k + 1], d2)
         j = min(int(where[k]), m - 2)
         s = where[k] - j
         out.update(prox_dist=float(dist[k]),
                    prox_alpha=float((1 - s) * self.alpha[j] + s * self.alpha[j + 1]),
-                   prox_t_shed=float(self.tw[k]), prox_radius=float(np.sqrt(d2[k])))
+                   prox_t_shed=float(self.tw[k]), prox_radius=float(np.sqrt(d2[0])))
         return out
 
     def fold(self):
@@ -450,12 +449,8 @@ class Simulation:
         (negative: compressed, which a membrane without bending rigidity cannot sustain) and
         the largest turning angle between adjacent panels of the node polyline, with the
         alpha of its node (pi: the membrane folds back on itself between two nodes)."""
-        T = self.T0 + self.R3 * (self.acc_sa - 1.0)
-        d = np.diff(self.Z1)
-        turn = np.abs(np.angle(d[1:] / d[:-1]))
-        j = int(np.argmax(turn))
-        return dict(tension_min=float(T.min()), turn_max=float(turn[j]),
-                    turn_alpha=float(self.alpha[j + 1]))
+        tmin, turn, j = fold_record(self.Z1, self.acc_sa, self.T0, self.R3)
+        return dict(tension_min=float(tmin), turn_max=float(turn), turn_alpha=float(self.alpha[j]))
 
     def advance(self, H, depth=0):
         """Advance by H, splitting into halves on failure (at most max_halvings deep)."""

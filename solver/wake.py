@@ -222,3 +222,16 @@ def absorbed_history_offset(Z, where, dist, radius, gamma, n, idx, out):
         de = np.sqrt(dist[k] * dist[k] + radius[k] * radius[k])
         for j in range(m):
             out[j] += gamma[k] * (np.arctan((arc[j] - s0) / de) + np.arctan(s0 / de)) / np.pi
+
+
+@jit
+def nearest_beside(zw, nw, Z, dist, where):
+    """Index of the element nearest the membrane among those whose nearest membrane point
+    is not the trailing edge (`membrane_proximity` fills dist and where), or -1."""
+    membrane_proximity(zw, nw, Z, dist, where)
+    m = Z.size
+    best = -1
+    for k in range(nw):
+        if where[k] < m - 1 and (best < 0 or dist[k] < dist[best]):
+            best = k
+    return best
