@@ -31,11 +31,11 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
 
-from solver.diagnostics import FAILURE_WINDOW, FOLD_TURN, failure_mechanism  # noqa: E402
-from solver.diagnostics import summarize  # noqa: E402
+from solver.diagnostics import (FAILURE_WINDOW, FOLD_TURN, failure_mechanism,  # noqa: E402
+                                summarize)
 from solver.io import ResultFileError, load, wake_at  # noqa: E402
+from solver.ranges import TACK_KEYS  # noqa: E402
 
-KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
 
 def classify(res, window):
     """(mechanism, time of the event, dict of records over the window) of a failed run."""
@@ -86,7 +86,7 @@ def compare(settings):
             s = summarize(res)
             if s["status"] == "failed" and not s.get("failure_mechanism"):
                 s["failure_mechanism"] = classify(res, FAILURE_WINDOW)[0]
-            runs[label][tuple(float(res.attrs[k]) for k in KEYS)] = s
+            runs[label][tuple(float(res.attrs[k]) for k in TACK_KEYS)] = s
     base_label = settings[0][0]
     base = runs[base_label]
     lines = [f"{len(base)} runs in `{base_label}`; the other settings against it, run by run.", "",

@@ -14,13 +14,11 @@ from pathlib import Path
 import numpy as np
 
 from .files import atomic_path
+from .io import pack_snapshots, unpack_snapshots
 from .simulation import Simulation
 
 STATE_ARRAYS = Simulation.STATE_ARRAYS
 STATE_SCALARS = Simulation.STATE_SCALARS
-
-
-SNAPSHOT_KEYS = ("x", "y", "gamma", "t_shed")
 
 
 def save(path, sim, frames, n, meta, snapshots=None):
@@ -33,12 +31,7 @@ def save(path, sim, frames, n, meta, snapshots=None):
     keys = list(frames[0].keys())
     for k in keys:
         arrays[f"f_{k}"] = np.array([f[k] for f in frames])
-    snaps = snapshots or []
-    arrays["w_t"] = np.array([w["t"] for w in snaps], dtype=float)
-    arrays["w_count"] = np.array([w["gamma"].size for w in snaps], dtype=np.int64)
-    for k in SNAPSHOT_KEYS:
-        arrays[f"w_{k}"] = (np.concatenate([w[k] for w in snaps]) if snaps
-                            else np.zeros(0))
+    arrays.update({f"w_{k}": v for k, v in pack_snapshots(snapshots).items()})
     header = json.dumps(dict(meta=meta, n=n, scalars=scalars, frame_keys=keys))
     with atomic_path(path) as tmp, open(tmp, "wb") as fh:
         np.savez(fh, header=np.array(header), **arrays)
@@ -53,8 +46,7 @@ def load(path):
             state = {k: z[f"s_{k}"] for k in STATE_ARRAYS}
             keys = header["frame_keys"]
             cols = {k: z[f"f_{k}"] for k in keys}
-            wt, wn = z["w_t"], z["w_count"]
-            wcols = {k: z[f"w_{k}"] for k in SNAPSHOT_KEYS}
+            packed = {k[2:]: z[k] for k in z.files if k.startswith("w_")}
     except (OSError, KeyError, ValueError, EOFError) as exc:
         raise ValueError(f"unreadable checkpoint {path}: {exc}") from None
     sc = header["scalars"]
@@ -70,7 +62,4 @@ def load(path):
             v = cols[k][i]
             f[k] = v.copy() if v.ndim else v.item()
         frames.append(f)
-    ends = np.cumsum(wn)
-    snapshots = [dict(t=float(wt[i]), **{k: wcols[k][e - c:e].copy() for k in SNAPSHOT_KEYS})
-                 for i, (e, c) in enumerate(zip(ends, wn))]
-    return header["meta"], header["n"], state, frames, snapshots
+    return header["meta"], header["n"], state, frames, unpack_snapshots(packed)

@@ -241,6 +241,10 @@ def load(path):
     return res
 
 
+#: Per-element arrays of a free-sheet snapshot (`runner.wake_snapshot`).
+SNAPSHOT_KEYS = ("x", "y", "gamma", "t_shed")
+
+
 def pack_snapshots(snapshots):
     """Free-sheet snapshots (`runner.wake_snapshot` dicts) -> the /wake_snapshots datasets:
     t and count per snapshot, and x, y, gamma, t_shed of all snapshots end to end."""
@@ -248,17 +252,26 @@ def pack_snapshots(snapshots):
         return {}
     out = dict(t=np.array([w["t"] for w in snapshots]),
                count=np.array([w["gamma"].size for w in snapshots], dtype=np.int64))
-    for k in ("x", "y", "gamma", "t_shed"):
+    for k in SNAPSHOT_KEYS:
         out[k] = np.concatenate([w[k] for w in snapshots])
     return out
 
 
+def unpack_snapshot(packed, i):
+    """Snapshot i of packed snapshots (`pack_snapshots`): dict of t, x, y, gamma, t_shed."""
+    ends = np.cumsum(packed["count"])
+    lo, hi = ends[i] - packed["count"][i], ends[i]
+    return dict(t=float(packed["t"][i]), **{k: packed[k][lo:hi] for k in SNAPSHOT_KEYS})
+
+
+def unpack_snapshots(packed):
+    """Every snapshot of packed snapshots, in order (the inverse of `pack_snapshots`)."""
+    return [unpack_snapshot(packed, i) for i in range(len(packed.get("t", ())))]
+
+
 def wake_at(result, i):
     """Snapshot i of a result's free sheet: dict of t, x, y, gamma, t_shed."""
-    w = result.wake_snapshots
-    ends = np.cumsum(w["count"])
-    lo, hi = ends[i] - w["count"][i], ends[i]
-    return dict(t=float(w["t"][i]), **{k: w[k][lo:hi] for k in ("x", "y", "gamma", "t_shed")})
+    return unpack_snapshot(result.wake_snapshots, i)
 
 
 def check_result(res, path="result"):

@@ -74,6 +74,8 @@ class Simulation:
                      "dipole_lost", "n_absorbed", "gamma_absorbed")
     REBUILT = ("R1", "R3", "T0", "shape", "kin", "num", "m", "ops", "alpha", "work", "_grid",
                "_lowpass", "_pdist", "_pwhere", "_pidx")
+    #: The arrays with one entry per free-sheet element (the first nw are live).
+    WAKE_ARRAYS = ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw")
 
     def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None, shape=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
@@ -220,8 +222,7 @@ class Simulation:
 
     def _ensure_capacity(self):
         if self.nw + 2 > self.zw.size:
-            for name in ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw", "_pdist", "_pwhere",
-                         "_pidx"):
+            for name in self.WAKE_ARRAYS + ("_pdist", "_pwhere", "_pidx"):
                 old = getattr(self, name)
                 new = np.zeros(2 * old.size, dtype=old.dtype)
                 new[:old.size] = old
@@ -306,20 +307,18 @@ class Simulation:
             Gam1, Gam2 = Gam1 + dGam, Gam2 + dGam
         hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, Gam1, Gam2)
         if self.shape is not None:
-            Zp = Zm
-            wake_velocity_at(Zp, self.zw, self.gw, nw, self.d2w, work.W)
+            wake_velocity_at(Zm, self.zw, self.gw, nw, self.d2w, work.W)
             F = np.empty(2 * (m - 2))
             try:
-                gnew, znew = evaluate(self._unknowns(Zp), zte, self.ops, hist,
+                gnew, znew = evaluate(self._unknowns(Zm), zte, self.ops, hist,
                                       self._free_sheet(h), self._phys(), True, work, F)
                 status = 0 if np.all(np.isfinite(F)) else 2
             except np.linalg.LinAlgError:
                 status, gnew, znew = 2, 0.0, 0j
             its, nj = 0, 0
         else:
-            Zguess = Zm
-            wake_velocity_at(Zguess, self.zw, self.gw, nw, self.d2w, work.W)
-            u = self._unknowns(Zguess)
+            wake_velocity_at(Zm, self.zw, self.gw, nw, self.d2w, work.W)
+            u = self._unknowns(Zm)
             if self.jac_h is None or (self.jac_h != a0 if self.num.fixed_step else
                                       abs(a0 / self.jac_h - 1.0) > JACOBIAN_A0_CHANGE):
                 self.have_jac = False
@@ -417,7 +416,7 @@ class Simulation:
         keep = np.ones(self.nw, dtype=bool)
         keep[idx] = False
         n = int(keep.sum())
-        for name in ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw"):
+        for name in self.WAKE_ARRAYS:
             a = getattr(self, name)
             a[:n] = a[:self.nw][keep]
         self.nw = n
