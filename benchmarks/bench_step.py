@@ -16,6 +16,7 @@ from solver.api import simulate_steady, simulate_tack
 from solver.kinematics import Tack
 from solver.numerics import Numerics
 from solver.simulation import Simulation
+from solver.stepsize import advance
 
 
 def steady_shape(m):
@@ -29,14 +30,14 @@ def per_step(m, t_run=30.0, dt=0.01):
     num = Numerics(m=m, dt=dt, fixed_step=True)   # the cost of one step at a known step
     sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, t_i=5.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
-    sim.advance(dt)  # compile / warm
+    advance(sim, dt)  # compile / warm
     rows = []
     n_chunk = int(round(5.0 / dt))
     while sim.t < t_run - 1e-9:
         t0 = time.perf_counter()
         it0 = sim.n_iter
         for _ in range(n_chunk):
-            sim.advance(dt)
+            advance(sim, dt)
         el = time.perf_counter() - t0
         rows.append((sim.t, sim.nw, 1e3 * el / n_chunk, (sim.n_iter - it0) / n_chunk))
     return rows

@@ -46,7 +46,7 @@ def main(argv=None):
 
     def step():
         sim.set_state(state)
-        sim.step(h, max_error=1e9)
+        sim.commit(sim.attempt(h, estimate=True))
 
     rows = [f"{sim.nw} free-sheet elements, m = {num.m}",
             f"one time step (with a state reset): {per_call(step, 100):8.0f} us",

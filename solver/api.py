@@ -18,7 +18,7 @@ from .membrane import Phys, evaluate, make_work, no_free_sheet, operators, rest_
 from .numerics import Numerics, numerics_attrs
 from .ranges import DEFAULTS
 from .runner import run, stack
-from .simulation import STARTING_VORTEX_DISTANCE, Simulation
+from .simulation import STARTING_VORTEX_DISTANCE, PrescribedShape, Simulation
 from .steady import steady_solve
 
 #: Adaptive ramps of steady runs use at least this tolerance: the ramp only seeds the direct
@@ -154,7 +154,7 @@ def simulate_impulsive_plate(A=2.0, t_end=20.0, numerics=None):
     num = (numerics or Numerics()).validate()
     Ar = np.deg2rad(A)
     Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * Ar)
-    sim = Simulation(0.0, 1.0, 1.0, None, num, Zp.copy(), shape=lambda t: Zp)
+    sim = PrescribedShape(lambda t: Zp, num)
     frames, status, _ = run(sim, t_end, num.save_dt, progress=False)
     S = stack(frames)
     return S["t"], S["lift"] / (2 * np.pi * np.sin(Ar)), sim, status

@@ -1,6 +1,5 @@
 """The run loop: step a `Simulation` to t_end, saving frames, with progress and checkpoints."""
 import json
-import math
 import os
 import sys
 import time
@@ -9,8 +8,7 @@ import numpy as np
 
 from . import checkpoint as ckpt
 from .ranges import DEFAULTS
-from .simulation import PhysicsFailure
-from .stepsize import GROW_MAX, StepController
+from .stepsize import AdaptiveSteps, FixedSteps, Stepper
 
 
 def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None,
@@ -19,7 +17,7 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None
     """Step `sim` to t_end, saving a frame at every t_start + k save_dt (and at t_end).
 
     Steps are error-controlled (`_adaptive`) unless sim.num.fixed_step, when they are
-    sim.num.dt on a fixed grid (`_fixed`). Each frame records the steps taken since the
+    sim.num.dt on a fixed grid (`_fixed`); `solver.stepsize.Stepper` takes them. Each frame records the steps taken since the
     previous one and their smallest and largest size. With `checkpoint` (a path), the
     full state is written there every `checkpoint_every` wall seconds; if the file exists
     and its `meta` matches, the run resumes from it (bitwise identical to an uninterrupted
@@ -154,16 +152,16 @@ def _fixed(loop, resumed):
     nsave = int(round(loop.save_dt / dt))
     n_total = int(round((loop.t_end - loop.t_start) / dt))
     sim.set_grid(loop.t_start, dt, n_total)
+    stepper = Stepper(sim, FixedSteps(dt, sim.num.max_halvings))
     n_start = 1 if resumed is None else resumed["n"] + 1
     if resumed is not None:
         loop.n_interval, loop.h_lo, loop.h_hi = resumed["interval"]
     for n in range(n_start, n_total + 1):
-        try:
-            sim.advance(dt)
-        except PhysicsFailure as exc:
-            return "failed", str(exc)
-        sim.t = loop.t_start + n * dt          # on the grid: no drift from summing steps
-        loop.took(dt)
+        # on the grid: no drift from summing steps
+        h, why = stepper.step(loop.t_start + n * dt)
+        if h is None:
+            return "failed", why
+        loop.took(h)
         if n % nsave == 0 or n == n_total:
             loop.save_frame()
         loop.tick(dict(n=n, interval=[loop.n_interval, loop.h_lo, loop.h_hi]), n == n_total)
@@ -174,11 +172,12 @@ def _adaptive(loop, resumed):
     """Error-controlled steps (solver.stepsize) that land exactly on every save time and on
     the kinematics' breakpoints (where Theta or C is not smooth)."""
     sim, num = loop.sim, loop.sim.num
-    ctrl = StepController(num.dt, num.dt_min, num.dt_max)
+    ctrl = AdaptiveSteps(num.dt, num.dt_min, num.dt_max)
+    stepper = Stepper(sim, ctrl)
     n_save = max(1, int(round((loop.t_end - loop.t_start) / loop.save_dt)))
     saves = loop.t_start + loop.save_dt * np.arange(1, n_save + 1)
     saves = saves[saves < loop.t_end - 1e-9 * loop.save_dt].tolist() + [loop.t_end]
-    kin_breaks = [] if sim.kin is None or sim.shape is not None else sim.kin.breakpoints()
+    kin_breaks = sim.breakpoints()
     k = 0
     if resumed is not None:
         k = resumed["k"]
@@ -187,34 +186,11 @@ def _adaptive(loop, resumed):
     while k < len(saves):
         T = saves[k]
         stops = [b for b in kin_breaks if sim.t < b < T - 1e-12] + [T]
-        target = stops[0]
-        h = ctrl.h
-        if sim.h_prev is not None:
-            h = min(h, GROW_MAX * sim.h_prev)
-        r = target - sim.t
-        n_left = max(1, math.ceil(r / h * (1.0 - 1e-9)))
-        h = r / n_left           # even steps to the next stop: no slivers, few step changes
-        land = n_left == 1
-        if not sim.on_grid(sim.t + h):
-            sim.set_grid(sim.t, h, n_left)   # trailing edge at these steps in one call
-        try:
-            err = sim.step(h, max_error=1.0)
-        except PhysicsFailure as exc:
-            if 0.25 * h < num.dt_min:
-                return "failed", f"{exc}; the step cannot go below dt_min = {num.dt_min:g}"
-            ctrl.rejected(h, np.inf)
-            continue
-        if not err <= 1.0:
-            if h <= num.dt_min * (1 + 1e-9):
-                return "failed", (f"local error {err:.3g} x tolerance at t = {sim.t + h:.6g} "
-                                  f"needs a step below dt_min = {num.dt_min:g}")
-            ctrl.rejected(h, err)
-            continue
-        if land:
-            sim.t = target       # exactly on the save time or breakpoint
+        h, why = stepper.step(stops[0])
+        if h is None:
+            return "failed", why
         loop.took(h)
-        ctrl.accepted(h, err)
-        saved = land and target == T
+        saved = sim.t == T
         if saved:
             loop.save_frame()
             k += 1

@@ -8,9 +8,14 @@ One step t -> t + h:
   4. append it, update velocities, coarsen the far wake (wake.coarsen).
 Before the solve, free-sheet elements that have come back against the membrane (closer than
 `Numerics.absorb` panel lengths) join the bound sheet (`Simulation._absorb`).
-A step that fails (after a fresh Jacobian) is retried as two half steps, down to h/8
-(`Simulation.advance`); the run loop (solver.runner) ends a run that still cannot go on.
+`Simulation.attempt` tries a step without changing the state; `Simulation.commit` takes an
+accepted attempt and `Simulation.reject` keeps only what its solve learnt (the Jacobian, the
+counts). Which attempts are accepted, and what is tried after a rejected one, is decided in
+one place, `solver.stepsize.Stepper`.
 """
+from dataclasses import dataclass
+from enum import IntEnum
+
 import numpy as np
 
 from . import chebyshev as ch
@@ -24,8 +29,17 @@ from .wake import (absorbed_elements, absorbed_history_offset, blob_radii, coars
 #: The tack's starting vortex sits this far downstream (in half-chords).
 STARTING_VORTEX_DISTANCE = 1.0e4
 
-#: Initial length of the free-sheet arrays (doubled when full).
+#: Initial length of the free-sheet arrays (doubled when full): a few thousand elements
+#: last a typical tack without growing.
 WAKE_CAPACITY = 4096
+
+#: A solve whose stretch ds/dalpha exceeds this anywhere has run away: an elastic membrane
+#: stretches by a few percent to tens of percent, so this is a diverged, not a physical, state.
+MAX_STRETCH = 20.0
+
+#: A time within this fraction of a step of a point of the trailing-edge grid is that point:
+#: the step times are sums of steps, which round differently from t0 + k dt.
+GRID_TOLERANCE = 1e-7
 
 
 #: Milne's constant for BDF2 with a quadratic predictor at constant steps: local error
@@ -39,6 +53,56 @@ JACOBIAN_A0_CHANGE = 0.5
 
 class PhysicsFailure(Exception):
     """The solve cannot proceed (Newton divergence, non-finite values, runaway stretch)."""
+
+
+class SolveStatus(IntEnum):
+    """Outcome of a step's solve: `membrane.newton`'s return codes (0, 1), and what the step
+    finds besides (a singular or non-finite system, a runaway state)."""
+    CONVERGED = 0
+    NOT_CONVERGED = 1
+    SINGULAR = 2
+    RUNAWAY = 3
+
+    @property
+    def text(self):
+        return _STATUS_TEXT[self]
+
+
+_STATUS_TEXT = {SolveStatus.CONVERGED: "converged",
+                SolveStatus.NOT_CONVERGED: "Newton did not converge",
+                SolveStatus.SINGULAR: "singular or non-finite linear system",
+                SolveStatus.RUNAWAY: "runaway stretch or non-finite state"}
+
+
+@dataclass(slots=True)
+class Attempt:
+    """One tried step (`Simulation.attempt`): its size, end time and trailing edge, the
+    outcome of its solve, its local error estimate (None when not estimated or not solved),
+    and what `Simulation.commit` needs to take it. Valid until the next attempt: the solved
+    state lives in the simulation's work arrays and trial buffers."""
+    h: float
+    t1: float
+    zte: complex
+    status: SolveStatus
+    err: object
+    its: int
+    nj: int
+    a0: float
+    gnew: float
+    znew: complex
+    Gam1: np.ndarray
+    absorbed: object
+    g_absorbed: object
+    jinv: object          # the inverse Jacobian the solve leaves (None: no Newton solve)
+    serial: int
+
+    @property
+    def solved(self):
+        return self.status == SolveStatus.CONVERGED
+
+    @property
+    def message(self):
+        return f"{self.status.text} at t = {self.t1:.6g} (h = {self.h:.3g})"
 
 
 def bdf2_coefficients(h, h_prev):
@@ -72,14 +136,16 @@ class Simulation:
                     "d2w", "r0w", "tw", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
     STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps", "n_rejected",
                      "dipole_lost", "n_absorbed", "gamma_absorbed")
-    REBUILT = ("R1", "R3", "T0", "shape", "kin", "num", "m", "ops", "alpha", "work", "_grid",
-               "_lowpass", "_pdist", "_pwhere", "_pidx")
+    REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
+               "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
+               "_jinv_try", "_serial")
     #: The arrays with one entry per free-sheet element (the first nw are live).
     WAKE_ARRAYS = ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw")
+    #: Scratch of the same length: proximity search, and the free sheet of an attempt.
+    WAKE_SCRATCH = ("_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try")
 
-    def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None, shape=None):
+    def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
-        self.shape = shape  # optional callable t -> zeta(alpha_j, t): prescribed body, flow only
         self.kin = kinematics
         self.num = numerics
         m = numerics.m
@@ -105,6 +171,7 @@ class Simulation:
         self.tw = np.full(cap, self.t)                       # time each element was shed
         self._pdist, self._pwhere = np.zeros(cap), np.zeros(cap)   # proximity scratch
         self._pidx = np.zeros(cap, dtype=np.int64)
+        self._zw_try, self._gw_try, self._d2w_try = self.zw.copy(), self.gw.copy(), self.d2w.copy()
         self.nw = 0
         if wake is not None:
             zw, gw = wake
@@ -114,6 +181,8 @@ class Simulation:
             self.uw[:self.nw] = 1.0
             self.uw_prev[:self.nw] = 1.0
         self.Jinv = np.zeros((2 * (m - 2), 2 * (m - 2)))
+        self._jinv_try = self.Jinv.copy()
+        self._serial = 0
         self.have_jac = False
         self.jac_h = None
         self.n_jac = 0
@@ -126,8 +195,9 @@ class Simulation:
         # bound-sheet state of the initial shape (steady flow solve: membrane at rest)
         u = self._unknowns(self.Z1)
         F = np.empty(u.size)
-        evaluate(u, self.Z1[-1], self.ops, rest_history(self.Z1), self._free_sheet(1.0),
-                 self._phys(), False, self.work, F)
+        evaluate(u, self.Z1[-1], self.ops, rest_history(self.Z1),
+                 self._free_sheet(1.0, self.zw, self.gw, self.d2w), self._phys(), False,
+                 self.work, F)
         self.Gam1 = self.work.Gam.copy()
         self.Gam2 = self.Gam1.copy()
         self.q = self.work.q.copy()
@@ -173,9 +243,8 @@ class Simulation:
 
     def set_grid(self, t0, dt, n):
         """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n."""
-        if self.shape is None:
-            tg = t0 + dt * np.arange(n + 1)
-            self._grid = (t0, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
+        tg = t0 + dt * np.arange(n + 1)
+        self._grid = (t0, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
 
     def _grid_index(self, t):
         """Index of t in the precomputed trailing-edge grid, or None."""
@@ -184,14 +253,16 @@ class Simulation:
             return None
         k = (t - g[0]) / g[1]
         kr = int(round(k))
-        return kr if abs(k - kr) < 1e-7 and 0 <= kr < g[2].size else None
+        return kr if abs(k - kr) < GRID_TOLERANCE and 0 <= kr < g[2].size else None
 
     def on_grid(self, t):
-        return self.shape is not None or self._grid_index(t) is not None
+        return self._grid_index(t) is not None
+
+    def breakpoints(self):
+        """Times where the kinematics are not smooth (adaptive steps land on them)."""
+        return [] if self.kin is None else self.kin.breakpoints()
 
     def _te(self, t):
-        if self.shape is not None:
-            return complex(self.shape(t)[-1])
         k = self._grid_index(t)
         if k is not None:
             return complex(self._grid[2][k])
@@ -213,16 +284,15 @@ class Simulation:
             return n.delta0
         return n.delta0_ratio * (n.dt if n.fixed_step else h)
 
-    def _free_sheet(self, h):
+    def _free_sheet(self, h, zw, gw, d2w):
         n = self.num
         d2new = self._delta0(h) ** 2 + (n.delta ** 2 if n.taper <= 0 else
                                  n.delta ** 2 * (1 - np.exp(-(n.place * h / n.taper) ** 2)))
-        return FreeSheet(self.zw, self.gw, self.d2w, self.nw, d2new, n.place, h,
-                         n.shedding == "segment")
+        return FreeSheet(zw, gw, d2w, self.nw, d2new, n.place, h, n.shedding == "segment")
 
     def _ensure_capacity(self):
         if self.nw + 2 > self.zw.size:
-            for name in self.WAKE_ARRAYS + ("_pdist", "_pwhere", "_pidx"):
+            for name in self.WAKE_ARRAYS + self.WAKE_SCRATCH:
                 old = getattr(self, name)
                 new = np.zeros(2 * old.size, dtype=old.dtype)
                 new[:old.size] = old
@@ -280,88 +350,115 @@ class Simulation:
         return ERROR_CONSTANT * e
 
     # ---- stepping ----------------------------------------------------------------
-    def step(self, h, max_error=None):
-        """One BDF2 step of size h; raises PhysicsFailure (state unchanged) if it fails.
+    def attempt(self, h, estimate=False):
+        """Try one BDF2 step of size h; the state is left as it is (`Attempt`).
 
-        With `max_error`, the local error estimate (`_local_error`) is returned and the step
-        is taken only if it is <= max_error; otherwise the state is left unchanged.
+        The free sheet is advected into trial buffers, the membrane solved into the work
+        arrays and the Jacobian updated in a trial copy. With `estimate`, a solved attempt
+        carries its local error estimate (`_local_error`). `commit` takes the attempt,
+        `reject` drops it.
         """
-        m, nw = self.m, self.nw
+        nw = self.nw
+        n = self.num
         work = self.work
-        zw_save = self.zw[:nw].copy()
+        zw, d2w = self._zw_try, self._d2w_try
         c1, c2 = ab2_weights(h, self.h_prev)
-        self.zw[:nw] += h * (c1 * self.uw[:nw] - c2 * self.uw_prev[:nw])
+        zw[:nw] = self.zw[:nw] + h * (c1 * self.uw[:nw] - c2 * self.uw_prev[:nw])
         t1 = self.t + h
         zte = self._te(t1)
-        self._radii(zte)
+        blob_radii(zw, nw, zte, n.delta, n.taper, self.r0w, d2w)
         a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
         Zpred, Vpred = self._predict(h)
-        if self.shape is not None:
-            Zm = np.asarray(self.shape(t1), dtype=np.complex128)
-        else:
-            Zm = Zpred.copy()
-            Zm[-1] = zte
-        absorbed, g_absorbed, dGam = self._absorb(Zm)
+        Zm = self._membrane_guess(t1, Zpred, zte)
+        gw, absorbed, g_absorbed, dGam = self._absorb(Zm, zw, d2w)
         Gam1, Gam2 = self.Gam1, self.Gam2
         if absorbed is not None:
             Gam1, Gam2 = Gam1 + dGam, Gam2 + dGam
         hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, Gam1, Gam2)
-        if self.shape is not None:
-            wake_velocity_at(Zm, self.zw, self.gw, nw, self.d2w, work.W)
-            F = np.empty(2 * (m - 2))
-            try:
-                gnew, znew = evaluate(self._unknowns(Zm), zte, self.ops, hist,
-                                      self._free_sheet(h), self._phys(), True, work, F)
-                status = 0 if np.all(np.isfinite(F)) else 2
-            except np.linalg.LinAlgError:
-                status, gnew, znew = 2, 0.0, 0j
-            its, nj = 0, 0
-        else:
-            wake_velocity_at(Zm, self.zw, self.gw, nw, self.d2w, work.W)
-            u = self._unknowns(Zm)
-            if self.jac_h is None or (self.jac_h != a0 if self.num.fixed_step else
-                                      abs(a0 / self.jac_h - 1.0) > JACOBIAN_A0_CHANGE):
-                self.have_jac = False
-            try:
-                status, its, nj, gnew, znew = newton(
-                    u, zte, self.ops, hist, self._free_sheet(h), self._phys(), True, work,
-                    self.Jinv, self.have_jac, self.num.newton_tol, self.num.newton_maxit)
-            except np.linalg.LinAlgError:      # singular or non-finite Jacobian / flow matrix
-                status, its, nj, gnew, znew = 2, 0, 1, 0.0, 0j
-        self.n_iter += its
-        self.n_jac += nj
-        if nj:
-            self.jac_h = a0
+        wake_velocity_at(Zm, zw, gw, nw, d2w, work.W)
+        status, its, nj, gnew, znew, jinv = self._solve(
+            Zm, zte, hist, self._free_sheet(h, zw, gw, d2w), a0)
         sa = work.sa
-        if status != 0 or not np.all(np.isfinite(sa)) or sa.max() > 20.0:
-            self.zw[:nw] = zw_save
-            self._restore(absorbed, g_absorbed)
-            self.have_jac = False
-            reason = {1: "Newton did not converge", 2: "singular or non-finite linear system"}.get(
-                status, "runaway stretch or non-finite state")
-            raise PhysicsFailure(f"{reason} at t = {t1:.6g} (h = {h:.3g})")
-        self.have_jac = True
+        if status == 0 and (not np.all(np.isfinite(sa)) or sa.max() > MAX_STRETCH):
+            status = SolveStatus.RUNAWAY
+        status = SolveStatus(status)
         err = None
-        if max_error is not None:
+        if estimate and status == SolveStatus.CONVERGED:
             err = self._local_error(h, Zpred, Vpred)
-            if not err <= max_error:
-                self.zw[:nw] = zw_save
-                self._restore(absorbed, g_absorbed)
-                self.n_rejected += 1
-                return err
+        self._serial += 1
+        return Attempt(h, t1, zte, status, err, its, nj, a0, gnew, znew, Gam1, absorbed,
+                       g_absorbed, jinv, self._serial)
+
+    def _membrane_guess(self, t1, Zpred, zte):
+        """The membrane of the attempt before the solve: the predictor, the trailing edge
+        at its prescribed position (eq. (12), eq:bc_TE)."""
+        Zm = Zpred.copy()
+        Zm[-1] = zte
+        return Zm
+
+    def _solve(self, Zm, zte, hist, sheet, a0):
+        """Chord-Newton solve of the membrane + bound sheet at t + h (membrane.newton) on a
+        trial copy of the inverse Jacobian, reused while a0 stays close to the one it was
+        built at. Returns (status, iterations, Jacobians, Gamma_new, z_new, inverse Jacobian)."""
+        reuse = self.have_jac and self.jac_h is not None and not (
+            self.jac_h != a0 if self.num.fixed_step else
+            abs(a0 / self.jac_h - 1.0) > JACOBIAN_A0_CHANGE)
+        jinv = self._jinv_try
+        if reuse:
+            jinv[:, :] = self.Jinv
+        try:
+            status, its, nj, gnew, znew = newton(
+                self._unknowns(Zm), zte, self.ops, hist, sheet, self._phys(), True, self.work,
+                jinv, reuse, self.num.newton_tol, self.num.newton_maxit)
+        except np.linalg.LinAlgError:      # singular or non-finite Jacobian / flow matrix
+            status, its, nj, gnew, znew = SolveStatus.SINGULAR, 0, 1, 0.0, 0j
+        return status, its, nj, gnew, znew, jinv
+
+    def _learn(self, att):
+        """What any solved or failed attempt leaves: its Jacobian and the solver counts."""
+        if att.serial != self._serial:
+            raise ValueError("only the latest attempt can be committed or rejected")
+        self.n_iter += att.its
+        self.n_jac += att.nj
+        if att.nj:
+            self.jac_h = att.a0
+        if att.jinv is not None:
+            self.Jinv, self._jinv_try = att.jinv, self.Jinv
+        self.have_jac = att.solved
+
+    def reject(self, att):
+        """Drop an attempt: the state stays; a solved attempt counts as rejected by the
+        error test (`n_rejected`)."""
+        self._learn(att)
+        if att.solved:
+            self.n_rejected += 1
+
+    def commit(self, att, t=None):
+        """Take a solved attempt: the state moves to att.t1 (or to t, a time the step lands
+        on exactly), the new element is shed and the far wake coarsened."""
+        if not att.solved:
+            raise ValueError(f"cannot commit a failed attempt ({att.message})")
+        self._learn(att)
+        work = self.work
+        nw = self.nw
+        h, t1, zte = att.h, att.t1, att.zte
+        self.zw[:nw] = self._zw_try[:nw]
+        self.d2w[:nw] = self._d2w_try[:nw]
         self.Z2, self.Z1 = self.Z1, work.Z.copy()
         self.V2, self.V1 = self.V1, work.Zt.copy()
-        self.Gam2, self.Gam1 = Gam1, work.Gam.copy()
+        self.Gam2, self.Gam1 = att.Gam1, work.Gam.copy()
         self.q = work.q.copy()
         self._accept_work()
+        absorbed = att.absorbed
         if absorbed is not None:
+            self.gw[absorbed] = 0.0
             self._remove(absorbed)
             self.n_absorbed += absorbed.size
-            self.gamma_absorbed += float(np.abs(g_absorbed).sum())
+            self.gamma_absorbed += float(np.abs(att.g_absorbed).sum())
             nw = self.nw
         self._ensure_capacity()
-        self.zw[nw] = znew
-        self.gw[nw] = gnew
+        self.zw[nw] = att.znew
+        self.gw[nw] = att.gnew
         self.r0w[nw] = self._delta0(h)
         self.tw[nw] = t1
         self.nw = nw + 1
@@ -374,11 +471,13 @@ class Simulation:
         self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.r0w, self.tw, self.nw,
                                    zte, self.num.wake_dmin, self.num.wake_eps)
         self.dipole_lost += lost
-        return err
+        if t is not None:
+            self.t = t
 
     # ---- free sheet against the membrane ------------------------------------------
-    def _absorb(self, Zm):
-        """Free-sheet elements that join the bound sheet in this step (membrane at Zm).
+    def _absorb(self, Zm, zw, d2w):
+        """Free-sheet elements that join the bound sheet in this step (membrane at Zm, free
+        sheet at zw with radii d2w).
 
         An element whose nearest membrane point is not the trailing edge and that is closer
         than `Numerics.absorb` times that panel's length sits below the membrane's resolution:
@@ -389,27 +488,26 @@ class Simulation:
         The history of Gamma(alpha) is shifted by the image it no longer induces
         (`wake.absorbed_history_offset`), so that d_t Gamma in the pressure (eq. (7),
         eq:pressure) does not see the transfer as a jump.
-        Returns (indices, their circulations, Gamma history shift) or three None.
-        The circulations are zeroed for the step; `_restore` undoes that if it fails.
+        Returns (the circulations the step sees, indices, their circulations, Gamma history
+        shift): the free sheet's own circulations and three None when none joins, else a
+        trial copy with theirs zeroed.
         """
         ratio, nw = self.num.absorb, self.nw
         if ratio <= 0.0 or nw == 0:
-            return None, None, None
-        n = absorbed_elements(self.zw, self.gw, nw, Zm, ratio, self._pdist, self._pwhere,
+            return self.gw, None, None, None
+        n = absorbed_elements(zw, self.gw, nw, Zm, ratio, self._pdist, self._pwhere,
                               self._pidx)
         if n == 0:
-            return None, None, None
+            return self.gw, None, None, None
         idx = self._pidx[:n].copy()
         dGam = np.empty(self.m)
-        absorbed_history_offset(Zm, self._pwhere, self._pdist, np.sqrt(self.d2w[:nw]), self.gw,
+        absorbed_history_offset(Zm, self._pwhere, self._pdist, np.sqrt(d2w[:nw]), self.gw,
                                 n, idx, dGam)
         g = self.gw[idx].copy()
-        self.gw[idx] = 0.0
-        return idx, g, dGam
-
-    def _restore(self, idx, g):
-        if idx is not None:
-            self.gw[idx] = g
+        gw = self._gw_try
+        gw[:nw] = self.gw[:nw]
+        gw[idx] = 0.0
+        return gw, idx, g, dGam
 
     def _remove(self, idx):
         """Drop the elements idx from the free sheet (keeping the order of the others)."""
@@ -451,16 +549,6 @@ class Simulation:
         tmin, turn, j = fold_record(self.Z1, self.acc_sa, self.T0, self.R3)
         return dict(tension_min=float(tmin), turn_max=float(turn), turn_alpha=float(self.alpha[j]))
 
-    def advance(self, H, depth=0):
-        """Advance by H, splitting into halves on failure (at most max_halvings deep)."""
-        try:
-            self.step(H)
-        except PhysicsFailure:
-            if depth >= self.num.max_halvings:
-                raise
-            self.advance(0.5 * H, depth + 1)
-            self.advance(0.5 * H, depth + 1)
-
     def frame(self):
         """Diagnostics of the current state (one saved row)."""
         sa, shat, nhat, p, ps = self.acc_sa, self.acc_shat, self.acc_nhat, self.acc_p, self.acc_ps
@@ -472,3 +560,39 @@ class Simulation:
                     chord=float(abs(zte + 1.0)), gamma_bound=self.gamma_bound,
                     n_wake=self.nw, n_absorbed=self.n_absorbed, **self.proximity(),
                     **self.fold())
+
+
+class PrescribedShape(Simulation):
+    """Flow past a body whose shape is given, t -> zeta(alpha_j, t) (Wagner's problem): the
+    membrane equations are not solved, one evaluation gives the bound and shed vorticity."""
+
+    REBUILT = Simulation.REBUILT + ("shape",)
+
+    def __init__(self, shape, numerics, t0=0.0):
+        self.shape = shape
+        super().__init__(0.0, 1.0, 1.0, None, numerics, np.asarray(shape(t0)).copy(), t0=t0)
+
+    def set_grid(self, t0, dt, n):
+        pass
+
+    def on_grid(self, t):
+        return True
+
+    def breakpoints(self):
+        return []
+
+    def _te(self, t):
+        return complex(self.shape(t)[-1])
+
+    def _membrane_guess(self, t1, Zpred, zte):
+        return np.asarray(self.shape(t1), dtype=np.complex128)
+
+    def _solve(self, Zm, zte, hist, sheet, a0):
+        F = np.empty(2 * (self.m - 2))
+        try:
+            gnew, znew = evaluate(self._unknowns(Zm), zte, self.ops, hist, sheet, self._phys(),
+                                  True, self.work, F)
+            status = SolveStatus.CONVERGED if np.all(np.isfinite(F)) else SolveStatus.SINGULAR
+        except np.linalg.LinAlgError:
+            status, gnew, znew = SolveStatus.SINGULAR, 0.0, 0j
+        return status, 0, 0, gnew, znew, None

@@ -92,22 +92,20 @@ def test_steps_change_by_at_most_the_growth_cap():
     """Every accepted step is at most GROW_MAX times the one before it (BDF2 zero-stability)."""
     num = Numerics(m=13, dt=0.001)
     taken = []
-    real = Simulation.step
+    real = Simulation.commit
 
-    def spy(self, h, max_error=None):
-        err = real(self, h, max_error)
-        if max_error is None or err <= max_error:
-            taken.append(h)
-        return err
+    def spy(self, att, t=None):
+        taken.append(att.h)
+        return real(self, att, t)
 
-    Simulation.step = spy
+    Simulation.commit = spy
     try:
         a = ch.nodes(num.m)
         from solver.kinematics import Ramp
         sim = Simulation(1.0, 10.0, 0.1, Ramp(5.0), num, a.astype(complex))
         run(sim, 10.0, num.save_dt, progress=False)
     finally:
-        Simulation.step = real
+        Simulation.commit = real
     h = np.array(taken)
     assert h.size > 50 and h.max() > 10 * h.min()     # the step did vary
     assert np.all(h[1:] <= GROW_MAX * h[:-1] * (1 + 1e-12))

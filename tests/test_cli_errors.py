@@ -433,34 +433,40 @@ def test_physics_failure_is_a_result(tmp_path):
 
 
 def _failing_step(t_fail, exc):
-    real = simulation.Simulation.step
+    """Simulation.attempt failing beyond t_fail: as a failed solve (PhysicsFailure), or by
+    raising exc (a bug)."""
+    real = simulation.Simulation.attempt
 
-    def step(self, h, max_error=None):
+    def attempt(self, h, estimate=False):
+        att = real(self, h, estimate)
         if self.t + h > t_fail:
-            raise exc(f"injected at t = {self.t + h:.6g}")
-        return real(self, h, max_error)
-    return step
+            if exc is not simulation.PhysicsFailure:
+                raise exc(f"injected at t = {self.t + h:.6g}")
+            att.status, att.err = simulation.SolveStatus.NOT_CONVERGED, None
+        return att
+    return attempt
 
 
 @pytest.mark.parametrize("kind", ["steady", "tack"])
 def test_newton_failure_ends_run_failed(inputs, tmp_path, monkeypatch, kind):
     """Every retry of a step failing (as Newton divergence does) ends the run 'failed'."""
     t_fail = 1.0 if kind == "steady" else 6.0
-    monkeypatch.setattr(simulation.Simulation, "step", _failing_step(t_fail, simulation.PhysicsFailure))
+    monkeypatch.setattr(simulation.Simulation, "attempt",
+                        _failing_step(t_fail, simulation.PhysicsFailure))
     out = tmp_path / "f.h5"
     base = STEADY if kind == "steady" else TACK
     with np.errstate(all="ignore"):
         rc, _, err = run_cli(_argv(base, {"--no-checkpoint": True}, inputs, out))
     assert rc == 0, err
     a = sio.read_attrs(out)
-    assert a["status"] == "failed" and "injected" in a["status_reason"]
+    assert a["status"] == "failed" and "Newton did not converge" in a["status_reason"]
     assert a["t_reached"] == pytest.approx(t_fail, abs=0.051)
     with h5py.File(out, "r") as f:
         assert f["t"][-1] == a["t_reached"]
 
 
 def test_bug_raises_and_writes_nothing(inputs, tmp_path, monkeypatch):
-    monkeypatch.setattr(simulation.Simulation, "step", _failing_step(1.0, ZeroDivisionError))
+    monkeypatch.setattr(simulation.Simulation, "attempt", _failing_step(1.0, ZeroDivisionError))
     out = tmp_path / "f.h5"
     with pytest.raises(ZeroDivisionError), np.errstate(all="ignore"):
         run_cli(_argv(STEADY, {"--no-checkpoint": True}, inputs, out))
@@ -472,9 +478,9 @@ def test_bug_exits_nonzero_real_command_line(tmp_path):
     code = (
         "import sys\n"
         "from solver import simulation\n"
-        "def boom(self, h, max_error=None):\n"
+        "def boom(self, h, estimate=False):\n"
         "    raise KeyError('a bug')\n"
-        "simulation.Simulation.step = boom\n"
+        "simulation.Simulation.attempt = boom\n"
         "from solver.cli import main\n"
         f"sys.exit(main({STEADY + ['--no-checkpoint', '-o', str(out)]!r}))\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO,
@@ -547,15 +553,15 @@ def test_batch_needs_a_command_and_has_help():
 
 def test_batch_runs_the_others_after_a_crash(inputs, tmp_path, monkeypatch):
     """A bug in one run: its traceback, status 1, the next run still written; exit 1."""
-    real = simulation.Simulation.step
+    real = simulation.Simulation.attempt
     calls = {"n": 0}
 
-    def step(self, h, max_error=None):
+    def attempt(self, h, estimate=False):
         if self.R1 == 10.0:
             raise KeyError("a bug")
         calls["n"] += 1
-        return real(self, h, max_error)
-    monkeypatch.setattr(simulation.Simulation, "step", step)
+        return real(self, h, estimate)
+    monkeypatch.setattr(simulation.Simulation, "attempt", attempt)
     base = _argv(TACK, {"--no-checkpoint": True}, inputs, "{out}")
     bug = shlex.join(with_flags(base, {"--R1": "10"})).format(out=tmp_path / "bug.h5")
     good = shlex.join(base).format(out=tmp_path / "good.h5")

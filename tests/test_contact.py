@@ -11,6 +11,7 @@ from solver.diagnostics import FOLD_TURN, failure_mechanism
 from solver.kinematics import Tack
 from solver.numerics import Numerics
 from solver.simulation import PhysicsFailure, Simulation
+from solver.stepsize import advance
 
 NUM = Numerics(m=17, dt=0.02, save_dt=0.2, fixed_step=True)
 
@@ -76,7 +77,7 @@ def test_an_element_against_the_membrane_joins_the_bound_sheet(steady_shape, G, 
     _plant(sim, 13, side, 0.1, G)
     n0 = sim.nw
     for _ in range(100):
-        sim.advance(num.dt)
+        advance(sim, num.dt)
         assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
     assert sim.n_absorbed >= 1 and sim.gamma_absorbed >= abs(G) - 1e-15
     assert np.all(np.isfinite(sim.Z1))
@@ -91,12 +92,12 @@ def test_a_collision_that_stops_the_run_survives_with_absorption(steady_shape):
     _plant(sim, 13, 1, 0.02, 4.0)
     with pytest.raises(PhysicsFailure):
         for _ in range(50):
-            sim.advance(NUM.dt)
+            advance(sim, NUM.dt)
     num = replace(NUM, absorb=0.5)
     sim = _sim(steady_shape, num)
     _plant(sim, 13, 1, 0.02, 4.0)
     for _ in range(100):
-        sim.advance(num.dt)
+        advance(sim, num.dt)
         assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
     assert sim.n_absorbed >= 1 and np.all(np.isfinite(sim.Z1))
 
@@ -108,7 +109,7 @@ def test_absorption_changes_nothing_where_nothing_comes_close(steady_shape):
     for absorb in (0.0, 0.5):
         sim = _sim(steady_shape, replace(NUM, absorb=absorb), t_i=0.5)
         for _ in range(150):
-            sim.advance(NUM.dt)
+            advance(sim, NUM.dt)
         assert sim.n_absorbed == 0
         runs.append((sim.Z1.copy(), sim.q.copy(), sim.zw[:sim.nw].copy(), sim.gw[:sim.nw].copy()))
     for a, b in zip(*runs):

@@ -9,6 +9,7 @@ from solver.kinematics import Ramp
 from solver.numerics import Numerics
 from solver.runner import run, stack
 from solver.simulation import Simulation
+from solver.stepsize import advance
 from solver.steady import steady_solve
 
 WAGNER = WAGNER_PHI
@@ -121,7 +122,7 @@ def test_kelvin_holds_at_every_step_of_a_tack(steady_small, shedding):
     sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2, t_i=1.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
     for _ in range(300):
-        sim.advance(num.dt)
+        advance(sim, num.dt)
         assert abs(sim.gamma_bound + sim.wake_circulation) < 1e-12
     assert np.all(np.isfinite(sim.Z1))
 
@@ -199,12 +200,12 @@ def test_singular_system_is_a_physics_failure_not_a_crash(steady_small):
     Z0 = steady_small.series["x"][-1] + 1j * steady_small.series["y"][-1]
     sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0), num, Z0)
     sim.add_starting_vortex(1.0 + 1e4)
-    sim.advance(num.dt)
+    advance(sim, num.dt)
     t = sim.t
     sim.Z1[4] = np.nan
     sim.have_jac = False
     with pytest.raises(PhysicsFailure):
-        sim.advance(num.dt)
+        advance(sim, num.dt)
     assert sim.t == t
 
 

@@ -16,6 +16,7 @@ from solver.kinematics import Tack
 from solver.numerics import Numerics
 from solver.runner import run
 from solver.simulation import Simulation
+from solver.stepsize import advance
 
 NUM = dict(m=13, dt=0.05, save_dt=0.1, fixed_step=True)
 
@@ -56,7 +57,7 @@ def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
 
     a = fresh()
     for _ in range(120):
-        a.advance(num.dt)
+        advance(a, num.dt)
     path = tmp_path / "c.npz"
     ckpt.save(path, a, [a.frame() | {"wall_time": 0.0}], 120, {"x": 1})
     meta, n, state, frames, _ = ckpt.load(path)
@@ -64,8 +65,8 @@ def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
     b = fresh()
     b.set_state(state)
     for _ in range(80):
-        a.advance(num.dt)
-        b.advance(num.dt)
+        advance(a, num.dt)
+        advance(b, num.dt)
     assert np.array_equal(a.Z1, b.Z1)
     assert a.frame()["lift"] == b.frame()["lift"]
     assert a.nw == b.nw and np.array_equal(a.gw[:a.nw], b.gw[:b.nw])
