@@ -1,11 +1,15 @@
 """Python API: steady runs (ramp of eq. (13), eq:transientVartheta, + direct steady solve) and tacking runs.
 
-    res = simulate_steady(R3=10, T0=0.1, A=5)            # solver.io.Result
-    res = simulate_tack(steady_result, R1=1, tack_time=10, xi=0)
+    spec = prepare("steady", R3=10, T0=0.1, A=5)            # checked: InputError if not
+    res = run(spec)                                        # solver.io.Result
+    res = run(prepare("tack", initial="s.h5", R1=1, tack_time=10, xi=0))
 
-A is in degrees. Both return a `solver.io.Result`; `solver.io.write_result` stores it.
+A is in degrees. `prepare` checks a run's parameters against their domain (`check_*`) and
+`run` computes it: the one path from a run spec to a result, taken by the command line and
+the flip-map trials alike. `simulate_steady` / `simulate_tack` are the unchecked
+computations; `solver.io.write_result` stores a result.
 """
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -16,8 +20,9 @@ from .diagnostics import failure_mechanism
 from .forces import forces
 from .membrane import Phys, evaluate, make_work, no_free_sheet, operators, rest_history
 from .numerics import Numerics, numerics_attrs
-from .ranges import DEFAULTS
-from .runner import run, stack
+from .ranges import DEFAULTS, PARAMETERS, InputError, named, run_size_problem
+from . import runner
+from .runner import stack
 from .simulation import STARTING_VORTEX_DISTANCE, PrescribedShape, Simulation
 from .steady import steady_solve
 
@@ -82,9 +87,10 @@ def simulate_steady(R3, T0, A, R1=DEFAULTS.steady_R1, tf=DEFAULTS.steady_t_f, nu
     sim = Simulation(R1, R3, T0, kin, ramp_num, Z0)
     meta = dict(kind="steady", R1=R1, R3=R3, T0=T0, A=A, bump=bump, **numerics_attrs(num))
     snaps = []
-    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="steady",
-                                 checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-                                 meta=meta, snapshots=snaps, wake_save_dt=wake_save_dt)
+    frames, status, reason = runner.run(sim, tf, num.save_dt, progress=progress,
+                                        label="steady", checkpoint=checkpoint,
+                                        checkpoint_every=checkpoint_every, meta=meta,
+                                        snapshots=snaps, wake_save_dt=wake_save_dt)
     Zr = sim.Z1.copy()
     lift_ramp = frames[-1]["lift"]
     converged = False
@@ -155,7 +161,7 @@ def simulate_impulsive_plate(A=2.0, t_end=20.0, numerics=None):
     Ar = np.deg2rad(A)
     Zp = -1.0 + (ch.nodes(num.m) + 1.0) * np.exp(-1j * Ar)
     sim = PrescribedShape(lambda t: Zp, num)
-    frames, status, _ = run(sim, t_end, num.save_dt, progress=False)
+    frames, status, _ = runner.run(sim, t_end, num.save_dt, progress=False)
     S = stack(frames)
     return S["t"], S["lift"] / (2 * np.pi * np.sin(Ar)), sim, status
 
@@ -191,9 +197,10 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=DEFAU
                 sigma=sigma, chord=chord, t_i=t_i, Z0=[Z0.real.tolist(), Z0.imag.tolist()],
                 **numerics_attrs(num))
     snaps = []
-    frames, status, reason = run(sim, tf, num.save_dt, progress=progress, label="tack",
-                                 checkpoint=checkpoint, checkpoint_every=checkpoint_every,
-                                 meta=meta, snapshots=snaps, wake_save_dt=wake_save_dt)
+    frames, status, reason = runner.run(sim, tf, num.save_dt, progress=progress,
+                                        label="tack", checkpoint=checkpoint,
+                                        checkpoint_every=checkpoint_every, meta=meta,
+                                        snapshots=snaps, wake_save_dt=wake_save_dt)
     series = _series(frames)
     attrs = dict(kind="tack", status=status, status_reason=reason,
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
@@ -236,3 +243,144 @@ def flow_on_shape(Z, numerics=None):
     Ft, F0 = forces(work.ps, work.nhat, work.shat, work.sa, ops.wcheb, work.q)
     return dict(lift=Ft.imag, drag=Ft.real, lift_noLES=F0.imag, drag_noLES=F0.real,
                 gamma_bound=float(ops.wcheb @ work.q), q=work.q.copy(), p=work.p.copy())
+
+
+# ---- the checked path: run spec -> result ----------------------------------------------
+
+#: The parameters of each kind of run and their defaults (None: required).
+RUN_PARAMETERS = {
+    "steady": dict(R3=None, T0=None, A=None, R1=DEFAULTS.steady_R1, tf=DEFAULTS.steady_t_f,
+                   bump=0.0),
+    "tack": dict(initial=None, R1=None, tack_time=None, xi=0.0, sigma=0.0, chord=2.0,
+                 t_i=DEFAULTS.t_i, tf=DEFAULTS.tack_t_f),
+}
+
+
+@dataclass
+class RunSpec:
+    """A checked run (`prepare`): its kind, parameters and numerics, and for a tack the
+    steady result it starts from."""
+    kind: str
+    params: dict
+    numerics: Numerics
+    steady: object = field(default=None, repr=False)
+
+    def named(self):
+        """The parameters a result path names (solver.runname), the steady ones of a tack
+        from its initial shape."""
+        p = {k: v for k, v in self.params.items() if k not in ("tf", "bump", "initial")}
+        if self.kind == "tack":
+            a = self.steady.attrs
+            p.update(R3=a["R3"], T0=a["T0"], A=a["A"])
+        return p | {"t_f": self.params["tf"]}
+
+
+def prepare(kind, numerics=None, **params):
+    """Check a run against the domain of its parameters and its numerics; returns a RunSpec
+    or raises InputError (naming the parameters as {key}, `solver.ranges.InputError`)."""
+    if kind not in RUN_PARAMETERS:
+        raise InputError(f"a run is 'steady' or 'tack', got {kind!r}")
+    known = RUN_PARAMETERS[kind]
+    unknown = sorted(set(params) - set(known))
+    if unknown:
+        raise InputError(f"unknown parameters of a {kind} run: {', '.join(unknown)}")
+    full = {k: params.get(k, v) for k, v in known.items()}
+    missing = [k for k, v in full.items() if v is None]
+    if missing:
+        raise InputError(f"missing parameters of a {kind} run: {', '.join(missing)}")
+    for k, v in full.items():
+        key = "t_f" if k == "tf" else k
+        if key in PARAMETERS:
+            try:
+                PARAMETERS[key].check("{" + key + "}", v)
+            except ValueError as exc:
+                raise InputError(str(exc)) from None
+    num = numerics or Numerics()
+    try:
+        num.validate()
+    except ValueError as exc:
+        raise InputError(named(str(exc))) from None
+    steady = None
+    if kind == "tack":
+        steady = check_initial(full["initial"])
+        check_tack(steady.attrs["A"], full, num)
+    check_steps(full["tf"], num)
+    return RunSpec(kind, full, num, steady)
+
+
+def run(spec, progress=True, checkpoint=None, checkpoint_every=DEFAULTS.checkpoint_every,
+        wake_save_dt=DEFAULTS.wake_save_dt):
+    """The result (`solver.io.Result`) of a prepared run, checkpointed at `checkpoint`."""
+    p, restart = spec.params, dict(progress=progress, checkpoint=checkpoint,
+                                   checkpoint_every=checkpoint_every, wake_save_dt=wake_save_dt)
+    if spec.kind == "steady":
+        return simulate_steady(p["R3"], p["T0"], p["A"], R1=p["R1"], tf=p["tf"],
+                               numerics=spec.numerics, bump=p["bump"], **restart)
+    return simulate_tack(spec.steady, p["R1"], p["tack_time"], xi=p["xi"], sigma=p["sigma"],
+                         chord=p["chord"], t_i=p["t_i"], tf=p["tf"], numerics=spec.numerics,
+                         initial_path=p["initial"], **restart)
+
+
+def check_steps(tf, num, t0=0.0):
+    """The run's steps and saved frames: at least one step, at most the limits of
+    `solver.ranges.run_size_problem` (checked before the run, so memory is never exhausted)."""
+    if num.fixed_step and (tf - t0) / num.dt < 1 - 1e-9:
+        raise InputError(f"{{t_f}} ({tf:g}) must be at least one time step {{dt}} "
+                         f"({num.dt:g}) after t = {t0:g}")
+    if num.fixed_step:
+        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt)
+    else:
+        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt_max, num.dt_min)
+    if why is not None:
+        raise InputError(named(why))
+
+
+def check_tack(A, p, num):
+    """A tack's motion: at least one step long, a usable Theta(t) profile (the kinematics
+    probe, `kinematics.tack_problem`), ending after it starts."""
+    from .kinematics import tack_problem
+
+    if num.fixed_step and p["tack_time"] < num.dt:
+        raise InputError(f"{{tack_time}} ({p['tack_time']:g}) must be at least one time "
+                         f"step {{dt}} ({num.dt:g})")
+    why = tack_problem(A, p["tack_time"], xi=p["xi"], sigma=p["sigma"], t_i=p["t_i"],
+                       chord=p["chord"], t_f=p["tf"])
+    if why is not None:
+        raise InputError(f"{{xi}}/{{sigma}}/{{tack_time}}: no Theta(t) profile for xi = "
+                         f"{p['xi']:g}, sigma = {p['sigma']:g}, tack time = "
+                         f"{p['tack_time']:g} ({why})")
+    if p["tf"] <= p["t_i"]:
+        raise InputError(f"{{t_f}} ({p['tf']:g}) must be larger than {{t_i}} ({p['t_i']:g})")
+
+
+def check_initial(path):
+    """The initial file of a tack: a readable, completed steady result with a usable last
+    shape."""
+    from . import io
+    from .runname import mismatch
+
+    try:
+        steady = io.load(path)
+    except io.ResultFileError as exc:
+        raise InputError(f"{{initial}}: {exc}") from None
+    a = steady.attrs
+    if a.get("kind") != "steady":
+        raise InputError(f"{{initial}}: {path} is not a steady result (kind = {a.get('kind')!r})")
+    if a.get("status") != "completed":
+        raise InputError(f"{{initial}}: {path} is a steady run that did not complete "
+                         f"(status {a.get('status')!r}: {a.get('status_reason', '')})")
+    wrong = mismatch(path, a, "steady")
+    if wrong is not None:
+        raise InputError(f"{{initial}}: {path} is not the run its path names ({wrong})")
+    for name in ("R3", "T0", "A"):
+        v = a.get(name)
+        if not PARAMETERS[name].contains(v):
+            raise InputError(f"{{initial}}: {path} has an invalid attribute {name} = {v!r} "
+                             f"({name} must be {PARAMETERS[name].problem(v).split(', got')[0]})")
+    for name in ("x", "y"):
+        arr = steady.series.get(name)
+        if arr is None or np.ndim(arr) != 2 or np.shape(arr)[0] < 1:
+            raise InputError(f"{{initial}}: {path} has no steady shape (dataset {name})")
+        if not np.all(np.isfinite(arr[-1])):
+            raise InputError(f"{{initial}}: {path} has a non-finite steady shape (dataset {name})")
+    return steady

@@ -18,13 +18,18 @@ import traceback
 from pathlib import Path
 
 from .numerics import SHEDDING, Numerics
-from .ranges import DEFAULTS as RUN, NUMERICS, PARAMETERS, run_size_problem
+from .ranges import DEFAULTS as RUN, NUMERICS, PARAMETERS, InputError as RunInputError, named
 
 DEFAULTS = Numerics()
 
 
-class InputError(Exception):
-    """Bad user input: reported as one line, exit status 2."""
+class InputError(RunInputError):
+    """Bad user input: reported as one line naming the flag (`flag`), exit status 2."""
+
+
+def flag(key):
+    """The flag of a parameter or numerics key: t_f -> --tf, tack_time -> --tack-time."""
+    return {"t_f": "--tf", "t_i": "--ti"}.get(key, "--" + key.replace("_", "-"))
 
 
 class OutputError(Exception):
@@ -295,25 +300,9 @@ def _writable(out, path, flag):
     return out
 
 
-def _check_steps(tf, num, t0=0.0):
-    """The run's steps and saved frames: at least one step, at most the limits of
-    `solver.ranges.run_size_problem` (checked before the run, so memory is never exhausted)."""
-    if num.fixed_step and (tf - t0) / num.dt < 1 - 1e-9:
-        raise InputError(f"--tf ({tf:g}) must be at least one time step --dt ({num.dt:g}) after t = {t0:g}")
-    if num.fixed_step:
-        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt)
-    else:
-        why = run_size_problem(tf - t0, num.save_dt, num.m, num.dt_max, num.dt_min)
-    if why is not None:
-        raise InputError(_flag_names(why))
-
-
 def _flag_names(message):
     """A message naming config keys (t_f, dt, save_dt, ...) with the flags instead."""
-    keys = "|".join(sorted([*NUMERICS, "t_f"], key=len, reverse=True))
-    return re.sub(rf"\b({keys})\b",
-                  lambda k: "--tf" if k.group(1) == "t_f" else "--" + k.group(1).replace("_", "-"),
-                  message)
+    return RunInputError(named(message)).text(flag)
 
 
 def _check_named(out, kind, num, **params):
@@ -327,40 +316,6 @@ def _check_named(out, kind, num, **params):
                          "flags" + (" and --initial)" if kind == "tack" else ")"))
 
 
-def _check_initial(path):
-    """The --initial file: a readable, completed steady result with a usable last shape."""
-    import numpy as np
-
-    from . import io
-
-    try:
-        steady = io.load(path)
-    except io.ResultFileError as exc:
-        raise InputError(f"--initial: {exc}") from None
-    a = steady.attrs
-    if a.get("kind") != "steady":
-        raise InputError(f"--initial: {path} is not a steady result (kind = {a.get('kind')!r})")
-    if a.get("status") != "completed":
-        raise InputError(f"--initial: {path} is a steady run that did not complete "
-                         f"(status {a.get('status')!r}: {a.get('status_reason', '')})")
-    from .runname import mismatch
-    wrong = mismatch(path, a, "steady")
-    if wrong is not None:
-        raise InputError(f"--initial: {path} is not the run its path names ({wrong})")
-    for name in ("R3", "T0", "A"):
-        v = a.get(name)
-        if not PARAMETERS[name].contains(v):
-            raise InputError(f"--initial: {path} has an invalid attribute {name} = {v!r} "
-                             f"({name} must be {PARAMETERS[name].problem(v).split(', got')[0]})")
-    for name in ("x", "y"):
-        arr = steady.series.get(name)
-        if arr is None or np.ndim(arr) != 2 or np.shape(arr)[0] < 1:
-            raise InputError(f"--initial: {path} has no steady shape (dataset {name})")
-        if not np.all(np.isfinite(arr[-1])):
-            raise InputError(f"--initial: {path} has a non-finite steady shape (dataset {name})")
-    return steady
-
-
 def main(argv=None):
     parser = build_parser()
     try:
@@ -368,8 +323,8 @@ def main(argv=None):
         if args.command == "batch":
             return _batch(args.commands)
         return _dispatch(args)
-    except InputError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    except RunInputError as exc:
+        print(f"error: {exc.text(flag)}", file=sys.stderr)
         return 2
     except OutputError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -407,8 +362,8 @@ def _batch(commands):
                 raise InputError(f"a batch command starts with {' or '.join(BATCH_COMMANDS)}, "
                                  f"got {got}")
             status = _dispatch(build_parser().parse_args(argv))
-        except InputError as exc:
-            print(f"error: {run}: {exc}", file=sys.stderr)
+        except RunInputError as exc:
+            print(f"error: {run}: {exc.text(flag)}", file=sys.stderr)
             status = 2
         except OutputError as exc:
             print(f"error: {run}: {exc}", file=sys.stderr)
@@ -441,10 +396,8 @@ def _dispatch(args):
 
     num = _numerics(args)
     out = _check_output(args.output)
-    if args.command == "steady":
-        _check_steps(args.tf, num)
-        _check_named(out, "steady", num, R1=args.R1, R3=args.R3, T0=args.T0, A=args.A,
-                     t_f=args.tf)
+    spec = _prepare(args, num)
+    _check_named(out, args.command, num, **spec.named())
     ckpt = None if args.no_checkpoint else (args.checkpoint or f"{out}.ckpt")
     if ckpt is not None:
         _check_output(ckpt, "--checkpoint")
@@ -457,8 +410,9 @@ def _dispatch(args):
                     raise InputError(f"--checkpoint: {ckpt} exists and is not a checkpoint "
                                      "file (refusing to overwrite it)")
     try:
-        res = _run(args, num, dict(checkpoint=ckpt, checkpoint_every=args.checkpoint_every,
-                                        wake_save_dt=args.wake_save_dt))
+        from .api import run
+        res = run(spec, progress=not args.quiet, checkpoint=ckpt,
+                  checkpoint_every=args.checkpoint_every, wake_save_dt=args.wake_save_dt)
         io.write_result(out, res)
     except OSError as exc:
         if exc.errno not in DISK_ERRNOS:
@@ -474,33 +428,11 @@ def _dispatch(args):
     return 0
 
 
-def _run(args, num, restart):
-    """The checked run of a steady or tack command: its `solver.io.Result`."""
+def _prepare(args, num):
+    """The checked run of a steady or tack command (`solver.api.prepare`)."""
+    from .api import prepare
     if args.command == "steady":
-        from .api import simulate_steady
-        res = simulate_steady(args.R3, args.T0, args.A, R1=args.R1, tf=args.tf, numerics=num,
-                              bump=args.bump, progress=not args.quiet, **restart)
-    else:
-        from .api import simulate_tack
-        steady = _check_initial(args.initial)
-        a = steady.attrs
-        _check_named(args.output, "tack", num, R1=args.R1, R3=a["R3"], T0=a["T0"], A=a["A"],
-                     tack_time=args.tack_time, xi=args.xi, sigma=args.sigma, chord=args.chord,
-                     t_i=args.ti, t_f=args.tf)
-        if num.fixed_step and args.tack_time < num.dt:
-            raise InputError(f"--tack-time ({args.tack_time:g}) must be at least one time "
-                             f"step --dt ({num.dt:g})")
-        from .kinematics import tack_problem
-        why = tack_problem(steady.attrs["A"], args.tack_time, xi=args.xi, sigma=args.sigma,
-                           t_i=args.ti, chord=args.chord, t_f=args.tf)
-        if why is not None:
-            raise InputError(f"--xi/--sigma/--tack-time: no Theta(t) profile for xi = "
-                             f"{args.xi:g}, sigma = {args.sigma:g}, tack time = "
-                             f"{args.tack_time:g} ({why})")
-        if args.tf <= args.ti:
-            raise InputError(f"--tf ({args.tf:g}) must be larger than --ti ({args.ti:g})")
-        _check_steps(args.tf, num)
-        res = simulate_tack(steady, args.R1, args.tack_time, xi=args.xi, sigma=args.sigma,
-                            chord=args.chord, t_i=args.ti, tf=args.tf, numerics=num,
-                            progress=not args.quiet, initial_path=args.initial, **restart)
-    return res
+        return prepare("steady", num, R3=args.R3, T0=args.T0, A=args.A, R1=args.R1,
+                       tf=args.tf, bump=args.bump)
+    return prepare("tack", num, initial=args.initial, R1=args.R1, tack_time=args.tack_time,
+                   xi=args.xi, sigma=args.sigma, chord=args.chord, t_i=args.ti, tf=args.tf)

@@ -173,18 +173,18 @@ def class_at(v, trials, brackets):
 class Trials:
     """Runs or reuses the trial runs of one boundary point, and records them.
 
-    steady_path(A, R3, T0) and tack_path(spec) give the usual result paths; a result that
+    steady_run(A, R3, T0) gives the path and the `solver.api.prepare` parameters of a
+    trial's steady run, tack_path(spec) the usual result path of a trial; a result that
     exists is read, not recomputed, so an interrupted search repeats no finished trial.
-    A new steady shape is computed as the steady rule does (`simulate_steady`), a trial
-    as the tack rule does (`simulate_tack`), and both are written atomically. `__call__`
-    is the `evaluate` of `search`; `rows` holds one dict per trial.
+    New runs take the command line's path (`api.prepare`, then `api.run`: bad input raises
+    `solver.ranges.InputError` before anything runs) and are written atomically.
+    `__call__` is the `evaluate` of `search`; `rows` holds one dict per trial.
     """
 
-    def __init__(self, point, vary, numerics, steady_path, tack_path, steady=None,
-                 t_i=DEFAULTS.t_i, t_f=DEFAULTS.tack_t_f, log=print):
+    def __init__(self, point, vary, numerics, steady_run, tack_path, t_i=DEFAULTS.t_i,
+                 t_f=DEFAULTS.tack_t_f, log=print):
         self.point, self.vary, self.numerics = dict(point), vary, numerics
-        self.steady_path, self.tack_path = steady_path, tack_path
-        self.steady = {"R1": DEFAULTS.steady_R1, "tf": None, "bump": 0.0} | dict(steady or {})
+        self.steady_run, self.tack_path = steady_run, tack_path
         self.t_i, self.t_f, self.log = t_i, t_f, log
         self.rows = []
 
@@ -195,16 +195,21 @@ class Trials:
 
     def _initial(self, spec):
         from . import api, io    # here, not above: the workflow imports this module at DAG time
-        path = self.steady_path(spec["A"], spec["R3"], spec["T0"])
+        path, params = self.steady_run(spec["A"], spec["R3"], spec["T0"])
         if not Path(path).exists():
-            s = self.steady
-            kw = {} if s["tf"] is None else {"tf": s["tf"]}
-            res = api.simulate_steady(spec["R3"], spec["T0"], spec["A"], R1=s["R1"],
-                                      numerics=self.numerics, progress=False,
-                                      bump=s["bump"] if spec["A"] == 0.0 else 0.0, **kw)
+            res = api.run(api.prepare("steady", self.numerics, **params), progress=False)
             io.write_result(path, res)
             self.log(f"  wrote steady shape {path} ({res.attrs['status']})")
-        return path, io.load(path)
+        return path
+
+    def prepare(self, v):
+        """The checked tack run of the trial at v (`solver.api.prepare`; the steady shape it
+        starts from is computed first when it is new)."""
+        from . import api
+        spec = self.spec(v)
+        return api.prepare("tack", self.numerics, initial=self._initial(spec), R1=spec["R1"],
+                           tack_time=spec["tack_time"], xi=spec["xi"], sigma=spec["sigma"],
+                           chord=spec["chord"], t_i=self.t_i, tf=self.t_f)
 
     def __call__(self, v):
         from . import api, io
@@ -213,12 +218,7 @@ class Trials:
         reused = Path(path).exists()
         t0 = time.perf_counter()
         if not reused:
-            initial, steady = self._initial(spec)
-            res = api.simulate_tack(steady, spec["R1"], spec["tack_time"], xi=spec["xi"],
-                                    sigma=spec["sigma"], chord=spec["chord"], t_i=self.t_i,
-                                    tf=self.t_f, numerics=self.numerics, progress=False,
-                                    initial_path=initial)
-            io.write_result(path, res)
+            io.write_result(path, api.run(self.prepare(v), progress=False))
         summary = summarize(io.load(path))
         c = trial_class(summary)
         self.rows.append(dict(value=float(v), **spec, status=summary.get("status"),

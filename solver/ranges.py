@@ -176,3 +176,32 @@ def run_size_problem(t_span, save_dt, m, h, h_min=None):
 #: The parameters of one tack run, in this order: its result path, runs.csv's columns, the
 #: flip maps and the figures' labels (the sweep varies the first six, tables.groups.SWEEP_KEYS).
 TACK_KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
+
+
+class InputError(ValueError):
+    """Bad input of a run (`solver.api.prepare`). The message names parameters as {key}
+    (keys of PARAMETERS, NUMERICS, RunDefaults' times, and 'initial'); `text` writes them
+    with the caller's names (the CLI's flags), str() with the keys themselves."""
+
+    def text(self, name=lambda key: key):
+        s = self.args[0] if self.args else ""
+        for key in NAMED_KEYS:
+            s = s.replace("{" + key + "}", name(key))
+        return s
+
+    def __str__(self):
+        return self.text()
+
+
+#: Keys an InputError message may name as {key}.
+NAMED_KEYS = tuple(sorted({*PARAMETERS, *NUMERICS, "t_f", "t_i", "initial"}, key=len,
+                          reverse=True))
+
+
+def named(message):
+    """A message that names NUMERICS keys and t_f plainly (as `run_size_problem` and
+    Numerics.validate do), with those names as {key} for `InputError.text`."""
+    import re
+
+    keys = "|".join(sorted([*NUMERICS, "t_f"], key=len, reverse=True))
+    return re.sub(rf"\b({keys})\b", lambda k: "{" + k.group(1) + "}", message)

@@ -204,9 +204,11 @@ def test_a_trial_is_the_run_the_cli_makes(tmp_path):
     num = dict(m=13, delta=0.2, delta0=0.001, save_dt=0.5, shedding="segment", fixed_step=True, dt=0.05)
     point = dict(R1=1.0, R3=10.0, T0=0.1, tack_time=2.0, xi=0.0, sigma=0.0, chord=2.0)
     steady_path = lambda A, R3, T0: str(tmp_path / f"steady_A{A:g}.h5")  # noqa: E731
+    steady_run = lambda A, R3, T0: (steady_path(A, R3, T0),  # noqa: E731
+                                    dict(R1=0.1, R3=R3, T0=T0, A=A, tf=4.0, bump=0.0))
     tack_path = lambda spec: str(tmp_path / f"tack_A{spec['A']:g}.h5")  # noqa: E731
-    kw = dict(steady={"R1": 0.1, "tf": 4.0, "bump": 1e-3}, t_i=1.0, t_f=6.0, log=lambda s: None)
-    trials = fm.Trials(point, "A", Numerics(**num).validate(), steady_path, tack_path, **kw)
+    kw = dict(t_i=1.0, t_f=6.0, log=lambda s: None)
+    trials = fm.Trials(point, "A", Numerics(**num), steady_run, tack_path, **kw)
     assert trials(5.0) == IND                      # shorter than 150: not classified
     assert not trials.rows[0]["reused"]
     flags = ["--m", "13", "--delta", "0.2", "--save-dt", "0.5", "--shedding", "segment",
@@ -227,5 +229,35 @@ def test_a_trial_is_the_run_the_cli_makes(tmp_path):
             if k != "wall_time":
                 np.testing.assert_array_equal(a.series[k], b.series[k], err_msg=k)
     assert io.load(tack_path({"A": 5.0})).attrs["initial"] == steady_path(5.0, 10, 0.1)
-    again = fm.Trials(point, "A", Numerics(**num).validate(), steady_path, tack_path, **kw)
+    again = fm.Trials(point, "A", Numerics(**num), steady_run, tack_path, **kw)
     assert again(5.0) == IND and again.rows[0]["reused"]
+
+
+@pytest.mark.parametrize("change, t_f", [({"xi": 0.45}, 6.0), ({}, 1.0), ({"tack_time": 0.01}, 6.0)],
+                         ids=["no_profile", "tf_before_ti", "tack_shorter_than_dt"])
+def test_a_trial_refuses_bad_input_as_the_cli_does(tmp_path, change, t_f):
+    """A trial whose tack has no Theta(t) profile, ends before it starts or is shorter than
+    a step is refused before it runs, with the line the command line prints (exit 2), and
+    leaves no tack result behind."""
+    from solver.cli import flag
+    from solver.numerics import Numerics
+    from solver.ranges import InputError
+
+    num = dict(m=13, save_dt=0.5, fixed_step=True, dt=0.05)
+    point = dict(R1=1.0, R3=10.0, T0=0.1, tack_time=2.0, xi=0.0, sigma=0.0, chord=2.0) | change
+    steady = str(tmp_path / "steady.h5")
+    trials = fm.Trials(point, "A", Numerics(**num),
+                       lambda A, R3, T0: (steady, dict(R1=0.1, R3=R3, T0=T0, A=A, tf=2.0)),
+                       lambda spec: str(tmp_path / "tack.h5"), t_i=1.0, t_f=t_f,
+                       log=lambda s: None)
+    with pytest.raises(InputError) as exc:
+        trials(5.0)
+    assert not (tmp_path / "tack.h5").exists()
+    p = point
+    proc = subprocess.run(
+        [sys.executable, "-m", "solver", "tack", "--initial", steady, "--R1", "1",
+         "--tack-time", str(p["tack_time"]), "--xi", str(p["xi"]), "--ti", "1", "--tf", str(t_f),
+         "--m", "13", "--save-dt", "0.5", "--fixed-step", "--dt", "0.05", "--quiet",
+         "-o", str(tmp_path / "cli.h5")], cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2 and proc.stderr == f"error: {exc.value.text(flag)}\n"
+    assert not (tmp_path / "cli.h5").exists()

@@ -349,7 +349,7 @@ def test_only_solver_runs_are_cluster_jobs(tmp_path):
     cluster = {rule for rule, is_local in local.items() if not is_local}
     bundles = {rule for rule in cluster if is_tack(rule) and rule != "tack_run"}
     assert len(bundles) == 95
-    assert cluster - bundles == {"steady_run", "tack_run", "flipmap_point", "flipmap_tf_check"}
+    assert cluster - bundles == {"steady_run", "tack_run", "flipmap_point"}
 
 
 @pytest.mark.slow

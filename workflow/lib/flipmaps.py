@@ -66,11 +66,13 @@ def trials(point, vary, numerics, steady, steady_dir, tack_dir, t_i, t_f, log=pr
     from solver.flipmap import Trials
     from solver.numerics import Numerics
 
-    def steady_path(A, R3, T0):
-        return f"{steady_dir}/{rs.steady_name(dict(R1=steady['R1'], R3=R3, T0=T0, A=A))}"
+    def steady_run(A, R3, T0):
+        """Path and parameters of the steady run a trial starts from (as steady_args)."""
+        spec = dict(R1=steady["R1"], R3=R3, T0=T0, A=A)
+        params = dict(spec, bump=rs.steady_bump(A, steady["bump"]))
+        if steady["tf"] is not None:
+            params["tf"] = steady["tf"]
+        return rs.steady_path(steady_dir, spec), params
 
-    def tack_path(spec):
-        return f"{tack_dir}/{rs.tack_name(spec)}"
-
-    return Trials(point, vary, Numerics(**numerics).validate(), steady_path, tack_path,
-                  steady=steady, t_i=t_i, t_f=t_f, log=log)
+    return Trials(point, vary, Numerics(**numerics), steady_run,
+                  lambda spec: rs.tack_path(tack_dir, spec), t_i=t_i, t_f=t_f, log=log)

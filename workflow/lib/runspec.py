@@ -129,6 +129,22 @@ TACK_PATTERN = ("R1={R1}_R3={R3}_T0={T0}_A={A}_tack={tack_time}_xi={xi}"
                 "_sigma={sigma}_chord={chord}.h5")
 
 
+def steady_path(folder, spec):
+    """Result path of a steady run in a run folder."""
+    return f"{folder}/{steady_name(spec)}"
+
+
+def tack_path(folder, spec):
+    """Result path of a tack run in a run folder."""
+    return f"{folder}/{tack_name(spec)}"
+
+
+def steady_bump(A, bump):
+    """The initial bump of a steady run: the config's only at A = 0, where the flat state
+    is steady too and the bump picks the cambered one; none elsewhere."""
+    return float(bump) if float(A) == 0.0 and bump > 0 else 0.0
+
+
 def initial_of(tack, R1_steady):
     """Steady spec whose shape a tack run starts from (R1 does not affect steady shapes)."""
     return {"R1": float(R1_steady), "R3": tack["R3"], "T0": tack["T0"], "A": tack["A"]}

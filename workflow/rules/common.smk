@@ -85,11 +85,11 @@ STEADY_RUNS = rs.unique(_steady_runs + INITIAL_RUNS)
 
 
 def steady_path(spec):
-    return f"{STEADY_DIR}/{rs.steady_name(spec)}"
+    return rs.steady_path(STEADY_DIR, spec)
 
 
 def tack_path(spec):
-    return f"{TACK_DIR}/{rs.tack_name(spec)}"
+    return rs.tack_path(TACK_DIR, spec)
 
 
 def run_path(spec):
@@ -227,8 +227,9 @@ def steady_args(wildcards):
             f"--A {wildcards.A}"] + numerics_args()
     if config["steady"]["tf"] is not None:
         args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
-    if float(wildcards.A) == 0.0 and config["steady"]["bump"] > 0:
-        args.append(f"--bump {rs.fmt(config['steady']['bump'])}")
+    bump = rs.steady_bump(wildcards.A, config["steady"]["bump"])
+    if bump:
+        args.append(f"--bump {rs.fmt(bump)}")
     return " ".join(args)
 
 
@@ -332,3 +333,13 @@ def get_flipmap_steady(wildcards):
     scan = scan_values(*m["range"], m["scan"], m["scale"])
     point = FLIPMAP_POINTS[wildcards.map][wildcards.point]
     return [steady_path(s) for s in fm.static_steady(m, point, scan, R1_STEADY)]
+
+
+def get_flipmap_tf_runs(wildcards):
+    """flipmap_tf_check: the sampled trials as ordinary tack runs of the preset (tack_run
+    makes them)."""
+    import pandas as pd
+
+    sample = pd.read_csv(checkpoints.flipmap_tf_sample.get(map=wildcards.map).output[0])
+    return [tack_path(rs.tack_spec({k: r[k] for k in rs.TACK_KEYS}))
+            for r in sample.to_dict("records")]

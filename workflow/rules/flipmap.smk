@@ -11,6 +11,8 @@ localrules:
     flipmap_tables,
     flipmap_figure,
     flipmap_check,
+    flipmap_tf_sample,
+    flipmap_tf_check,
 
 
 rule flipmap_point:
@@ -109,24 +111,31 @@ rule flipmap_check:
 FLIPMAP_TF_SAMPLE = 12
 
 
-rule flipmap_tf_check:
+checkpoint flipmap_tf_sample:
     input:
         unpack(lambda wildcards: flipmap_tables_of(wildcards.map)),
+    output:
+        f"{RES}/tables/flipmap/{{map}}/tf_sample.csv",
+    log:
+        f"{LOGS}/tables/flipmap_{{map}}_tf_sample.log",
+    params:
+        n=FLIPMAP_TF_SAMPLE,
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/flipmap_tf_sample.py"
+
+
+rule flipmap_tf_check:
+    input:
+        sample=f"{RES}/tables/flipmap/{{map}}/tf_sample.csv",
+        runs=get_flipmap_tf_runs,
     output:
         f"{RES}/tables/flipmap/{{map}}/tf_check.csv",
     log:
         f"{LOGS}/tables/flipmap_{{map}}_tf_check.log",
     params:
-        n=FLIPMAP_TF_SAMPLE,
-        numerics=fm.numerics_kwargs(config["numerics"]),
-        steady=STEADY_SETTINGS,
-        t_i=config["tack"]["t_i"],
         t_f=config["tack"]["t_f"],
-        steady_dir=STEADY_DIR,
-        tack_dir=TACK_DIR,
-    threads: config["threads"]
-    resources:
-        **run_resources("flipmap"),
     conda:
         "../envs/sail.yaml"
     script:

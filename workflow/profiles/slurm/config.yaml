@@ -18,7 +18,7 @@ default-resources:
   # slurm_partition: "<partition>"
   # slurm_account: "<account>"
 
-# The run rules (steady_run, tack_run, the bundles tack_bundle_<i>, flipmap_point,
-# flipmap_tf_check) take their runtime and mem_mb from the config's `resources`
+# The run rules (steady_run, tack_run, the bundles tack_bundle_<i>, flipmap_point) take
+# their runtime and mem_mb from the config's `resources`
 # (config/README.md) and their threads from its `threads`; tables, figures, movies and the
 # paper check are localrules and run on the submitting host.
