@@ -137,7 +137,7 @@ def simulate_steady(R3, T0, A, R1=DEFAULTS.steady_R1, tf=DEFAULTS.steady_t_f, nu
                  n_absorbed=sim.n_absorbed, gamma_absorbed=sim.gamma_absorbed,
                  wake_save_dt=float(wake_save_dt), **_failure(status, reason, series, a),
                  n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames),
-                 n_newton=sim.n_iter)
+                 n_newton=sim.n_iter, n_residuals=sim.n_resid)
     attrs.update(numerics_attrs(num))
     wake = dict(x=sim.zw[:sim.nw].real.copy(), y=sim.zw[:sim.nw].imag.copy(),
                 gamma=sim.gw[:sim.nw].copy())
@@ -206,7 +206,8 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=DEFAU
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
                  tack_time=float(tack_time), xi=float(xi), sigma=float(sigma),
                  chord=float(chord), t_i=float(t_i), t_f=float(tf), initial=str(initial_path),
-                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames), n_newton=sim.n_iter,
+                 n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames),
+                 n_newton=sim.n_iter, n_residuals=sim.n_resid,
                  wake_dipole_lost=sim.dipole_lost, n_absorbed=sim.n_absorbed,
                  gamma_absorbed=sim.gamma_absorbed, wake_save_dt=float(wake_save_dt),
                  **_failure(status, reason, series, sim.alpha))

@@ -211,7 +211,8 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
     tol * max(1, max|u|) (so the work arrays hold the evaluation at the accepted u). The Jacobian is
     rebuilt at most once per call. Jinv is updated in place and carries over to the next
     step, so the Jacobian is reused across steps. The iteration itself allocates nothing.
-    Returns (status, iterations, n_jacobians, Gamma_new, z_new); status 0 = converged.
+    Returns (status, iterations, n_jacobians, residual evaluations (the finite-difference
+    columns of a Jacobian not counted), Gamma_new, z_new); status 0 = converged.
     """
     n = u.size
     F = np.empty(n)
@@ -222,6 +223,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
     u0 = u.copy()
     njac = 0
     total = 0
+    nev = 0
     for attempt in range(2):
         if attempt == 1:
             for k in range(n):
@@ -229,6 +231,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
         if not have_jac or attempt == 1:
             J = np.empty((n, n))
             evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
+            nev += 1
             jacobian(u, zte, ops, hist, wake, phys, unsteady, work, F, J)
             Jinv[:, :] = np.linalg.inv(J)
             njac += 1
@@ -237,6 +240,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
         scale = max(1.0, np.max(np.abs(u)))
         # (re-)evaluate at u: jacobian() leaves the work arrays at a perturbed point
         gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
+        nev += 1
         for it in range(maxit):
             finite = True
             for k in range(n):
@@ -251,7 +255,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
                     step = abs(du[r])
             if step < tol * scale:
                 # converged: accept u, whose evaluation (work arrays) is current
-                return 0, total, njac, gnew, znew
+                return 0, total, njac, nev, gnew, znew
             if it >= 3 and step > 0.5 * prev:
                 break
             prev = step
@@ -260,6 +264,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
                 Fold[k] = F[k]
             total += 1
             gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
+            nev += 1
             # Broyden update of the inverse with s = -du, y = F - Fold (kept in Fold):
             # Jinv += (s - Jinv y) (s^T Jinv) / (s^T Jinv y)
             for k in range(n):
@@ -279,7 +284,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
                     corr = (-du[r] - Jy[r]) / sJy
                     for c in range(n):
                         Jinv[r, c] += corr * sJ[c]
-    return 1, total, njac, 0.0, 0j
+    return 1, total, njac, nev, 0.0, 0j
 
 
 @jit

@@ -87,6 +87,7 @@ class Attempt:
     err: object
     its: int
     nj: int
+    nev: int
     a0: float
     gnew: float
     znew: complex
@@ -134,7 +135,7 @@ class Simulation:
 
     STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
                     "d2w", "r0w", "tw", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
-    STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_steps", "n_rejected",
+    STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_resid", "n_steps", "n_rejected",
                      "dipole_lost", "n_absorbed", "gamma_absorbed")
     REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
                "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
@@ -187,6 +188,7 @@ class Simulation:
         self.jac_h = None
         self.n_jac = 0
         self.n_iter = 0
+        self.n_resid = 0            # residual evaluations of the solves (Jacobian columns not counted)
         self.n_steps = 0
         self.n_rejected = 0
         self.dipole_lost = 0.0      # first moment changed by opposite-sign merges (wake.coarsen)
@@ -376,7 +378,7 @@ class Simulation:
             Gam1, Gam2 = Gam1 + dGam, Gam2 + dGam
         hist = History(a0, a1, a2, self.Z1, self.Z2, self.V1, self.V2, Gam1, Gam2)
         wake_velocity_at(Zm, zw, gw, nw, d2w, work.W)
-        status, its, nj, gnew, znew, jinv = self._solve(
+        status, its, nj, nev, gnew, znew, jinv = self._solve(
             Zm, zte, hist, self._free_sheet(h, zw, gw, d2w), a0)
         sa = work.sa
         if status == 0 and (not np.all(np.isfinite(sa)) or sa.max() > MAX_STRETCH):
@@ -386,7 +388,7 @@ class Simulation:
         if estimate and status == SolveStatus.CONVERGED:
             err = self._local_error(h, Zpred, Vpred)
         self._serial += 1
-        return Attempt(h, t1, zte, status, err, its, nj, a0, gnew, znew, Gam1, absorbed,
+        return Attempt(h, t1, zte, status, err, its, nj, nev, a0, gnew, znew, Gam1, absorbed,
                        g_absorbed, jinv, self._serial)
 
     def _membrane_guess(self, t1, Zpred, zte):
@@ -399,7 +401,8 @@ class Simulation:
     def _solve(self, Zm, zte, hist, sheet, a0):
         """Chord-Newton solve of the membrane + bound sheet at t + h (membrane.newton) on a
         trial copy of the inverse Jacobian, reused while a0 stays close to the one it was
-        built at. Returns (status, iterations, Jacobians, Gamma_new, z_new, inverse Jacobian)."""
+        built at. Returns (status, iterations, Jacobians, residual evaluations, Gamma_new, z_new,
+        inverse Jacobian)."""
         reuse = self.have_jac and self.jac_h is not None and not (
             self.jac_h != a0 if self.num.fixed_step else
             abs(a0 / self.jac_h - 1.0) > JACOBIAN_A0_CHANGE)
@@ -407,18 +410,19 @@ class Simulation:
         if reuse:
             jinv[:, :] = self.Jinv
         try:
-            status, its, nj, gnew, znew = newton(
+            status, its, nj, nev, gnew, znew = newton(
                 self._unknowns(Zm), zte, self.ops, hist, sheet, self._phys(), True, self.work,
                 jinv, reuse, self.num.newton_tol, self.num.newton_maxit)
         except np.linalg.LinAlgError:      # singular or non-finite Jacobian / flow matrix
-            status, its, nj, gnew, znew = SolveStatus.SINGULAR, 0, 1, 0.0, 0j
-        return status, its, nj, gnew, znew, jinv
+            status, its, nj, nev, gnew, znew = SolveStatus.SINGULAR, 0, 1, 0, 0.0, 0j
+        return status, its, nj, nev, gnew, znew, jinv
 
     def _learn(self, att):
         """What any solved or failed attempt leaves: its Jacobian and the solver counts."""
         if att.serial != self._serial:
             raise ValueError("only the latest attempt can be committed or rejected")
         self.n_iter += att.its
+        self.n_resid += att.nev
         self.n_jac += att.nj
         if att.nj:
             self.jac_h = att.a0
@@ -595,4 +599,4 @@ class PrescribedShape(Simulation):
             status = SolveStatus.CONVERGED if np.all(np.isfinite(F)) else SolveStatus.SINGULAR
         except np.linalg.LinAlgError:
             status, gnew, znew = SolveStatus.SINGULAR, 0.0, 0j
-        return status, 0, 0, gnew, znew, None
+        return status, 0, 0, 1, gnew, znew, None

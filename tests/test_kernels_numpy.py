@@ -294,7 +294,7 @@ def test_newton_solve_matches_scipy_root(case):
     work = _work(case)
     Jinv = np.empty((u.size, u.size))
     tol = 1e-12
-    status, its, njac, gnew, znew = newton(u, case["zte"], operators(M), case["hist"],
+    status, its, njac, nev, gnew, znew = newton(u, case["zte"], operators(M), case["hist"],
                                            case["wake"], case["phys"], True, work, Jinv, False,
                                            tol, 20)
     assert status == 0 and njac == 1 and its >= 2
