@@ -22,6 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
 from sample_speed import sample  # noqa: E402
 
+from solver import simulation  # noqa: E402
 from solver.api import simulate_steady, simulate_tack  # noqa: E402
 from solver.diagnostics import classify_flip, flip_times, y_dist  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
@@ -84,13 +85,18 @@ def table(before, after, tf):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tf", type=float, default=500.0, help="final time of each tack (default 500)")
+    ap.add_argument("--fraction", type=float,
+                    help="Newton's fraction of the local error tolerance (default: the solver's)")
     ap.add_argument("--save", help="write the rows to this JSON file")
     ap.add_argument("--compare", help="JSON rows of an earlier measurement (the 'before')")
     ap.add_argument("--write", action="store_true",
                     help="with --compare: write the table into docs/performance.md")
     args = ap.parse_args()
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-    print(f"machine: {machine()}; t_f = {args.tf:g}", flush=True)
+    if args.fraction is not None:
+        simulation.NEWTON_FRACTION = args.fraction
+    print(f"machine: {machine()}; t_f = {args.tf:g}; Newton fraction "
+          f"{simulation.NEWTON_FRACTION:g}", flush=True)
     rows = measure(args.tf)
     print(_summary(rows))
     if args.save:

@@ -202,30 +202,77 @@ def jacobian(u, zte, ops, hist, wake, phys, unsteady, work, F0, J):
             J[r, c] = (F1[r] - F0[r]) / h
 
 
-@jit
-def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, maxit):
-    """Quasi-Newton solve: stored inverse Jacobian with Broyden ("good") rank-one updates,
-    rebuilt by finite differences when none is stored or when the iteration stalls.
+#: Error-norm Newton (`newton` with `weighted`): the convergence rate above which the
+#: iteration is given up.
+RATE_MAX = 0.9
 
-    Iterates u <- u - Jinv F(u); u is accepted when the next correction would be below
-    tol * max(1, max|u|) (so the work arrays hold the evaluation at the accepted u). The Jacobian is
-    rebuilt at most once per call. Jinv is updated in place and carries over to the next
-    step, so the Jacobian is reused across steps. The iteration itself allocates nothing.
+
+@jit
+def correction_norm(du, winv, weighted):
+    """Size of a Newton correction: with `weighted`, the max over nodes of |du_j| winv_j
+    (du_j the complex correction of node j, winv_j = 1 / (atol + rtol |zeta_j|)); else
+    max_k |du_k|. NaN propagates, like np.max."""
+    n = du.size
+    ni = n // 2
+    step = 0.0
+    if weighted:
+        for j in range(ni):
+            v = np.hypot(du[j], du[ni + j]) * winv[j]
+            if not v <= step:
+                step = v
+    else:
+        for k in range(n):
+            if not abs(du[k]) <= step:
+                step = abs(du[k])
+    return step
+
+
+@jit
+def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, weighted, rtol,
+           atol, tol, maxit, dU):
+    """Quasi-Newton solve: stored inverse Jacobian with Broyden ("good") rank-one updates,
+    rebuilt by finite differences when none is stored or when the stored one fails.
+
+    Iterates u <- u - Jinv F(u) and accepts an iterate u_k, not the corrected one, so that the
+    work arrays hold the evaluation at the accepted u. Stopping rule:
+    - `weighted` (error-controlled steps, as in CVODE and scipy's BDF): the correction is
+      measured in the step's error norm, the max over nodes of |du_j| / (atol + rtol |zeta_j|)
+      (zeta at the initial guess). With the rate r = |du_k| / |du_(k-1)|, u_k (k >= 1) is
+      accepted when its estimated error |du_k| / (1 - r) = r / (1 - r) |du_(k-1)| is below
+      tol, a fraction of the local error tolerance. The initial guess itself is never
+      accepted: it is the step's predictor, and the error estimate (corrector - predictor)
+      needs a corrected solution. The iteration is given up when r > RATE_MAX or
+      r^(maxit - k) / (1 - r) |du_k| > tol (it cannot converge within maxit).
+    - otherwise (fixed steps, no error tolerance): u_k is accepted when max|du_k| <
+      tol max(1, max|u|), and given up when after 3 iterations a correction is more than
+      half the previous one.
+    A given-up iteration with the stored Jacobian restarts from the initial guess with a
+    Jacobian rebuilt there; one with a Jacobian built in this call fails (status 1), so the
+    step controller retries a smaller step. Jinv is updated in place and carries over to the
+    next step. dU receives the correction not applied to the accepted u (the step's error
+    estimate adds it). The iteration itself allocates nothing.
     Returns (status, iterations, n_jacobians, residual evaluations (the finite-difference
     columns of a Jacobian not counted), Gamma_new, z_new); status 0 = converged.
     """
     n = u.size
+    ni = n // 2
     F = np.empty(n)
     Fold = np.empty(n)
     du = np.empty(n)
     Jy = np.empty(n)
     sJ = np.empty(n)
     u0 = u.copy()
+    winv = np.zeros(ni)
+    if weighted:
+        for j in range(ni):
+            winv[j] = 1.0 / (atol + rtol * np.hypot(u[j], u[ni + j]))
     njac = 0
     total = 0
     nev = 0
     for attempt in range(2):
         if attempt == 1:
+            if njac > 0:
+                break       # the Jacobian was fresh: rebuilding it at u0 would repeat the solve
             for k in range(n):
                 u[k] = u0[k]
         if not have_jac or attempt == 1:
@@ -237,7 +284,7 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
             njac += 1
             have_jac = True
         prev = np.inf
-        scale = max(1.0, np.max(np.abs(u)))
+        scale = 1.0 if weighted else max(1.0, np.max(np.abs(u)))
         # (re-)evaluate at u: jacobian() leaves the work arrays at a perturbed point
         gnew, znew = evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F)
         nev += 1
@@ -249,15 +296,29 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, tol, m
             if not finite:
                 break
             matvec_real(Jinv, F, du)
-            step = 0.0
-            for r in range(n):
-                if not abs(du[r]) <= step:    # also propagates NaN, like np.max
-                    step = abs(du[r])
-            if step < tol * scale:
-                # converged: accept u, whose evaluation (work arrays) is current
-                return 0, total, njac, nev, gnew, znew
-            if it >= 3 and step > 0.5 * prev:
-                break
+            if weighted:
+                step = correction_norm(du, winv, True)
+                if it == 0:
+                    if not step < np.inf:     # NaN or infinite correction
+                        break
+                else:
+                    rate = step / prev
+                    if not rate <= RATE_MAX:
+                        break
+                    if step < tol * (1.0 - rate):
+                        for k in range(n):
+                            dU[k] = du[k]
+                        return 0, total, njac, nev, gnew, znew
+                    if rate ** (maxit - it) * step > tol * (1.0 - rate):
+                        break
+            else:
+                step = correction_norm(du, winv, False)
+                if step < tol * scale:
+                    for k in range(n):
+                        dU[k] = du[k]
+                    return 0, total, njac, nev, gnew, znew
+                if it >= 3 and step > 0.5 * prev:
+                    break
             prev = step
             for k in range(n):
                 u[k] -= du[k]

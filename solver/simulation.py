@@ -46,6 +46,13 @@ GRID_TOLERANCE = 1e-7
 #: = (2/9) / (2/9 + 5/12) |corrector - predictor| = 8/23 |corrector - predictor|.
 ERROR_CONSTANT = 8.0 / 23.0
 
+#: An error-controlled step's Newton iteration stops when its estimated error, in the norm
+#: of the step's error test, is below this fraction of the local error tolerance. CVODE and
+#: scipy's BDF use 0.1-0.3; here the iterate's error enters the next steps' error estimates
+#: through d_t zeta and d_tt zeta, and 0.1-0.2 took markedly more steps than 0.02 on a calm
+#: tack (docs/performance.md).
+NEWTON_FRACTION = 0.02
+
 #: An adaptive step keeps the stored inverse Jacobian (with its Broyden updates) while the
 #: BDF2 coefficient a0 ~ 1/h stays within this relative change of the one it was built at.
 JACOBIAN_A0_CHANGE = 0.5
@@ -139,7 +146,7 @@ class Simulation:
                      "dipole_lost", "n_absorbed", "gamma_absorbed")
     REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
                "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
-               "_jinv_try", "_serial")
+               "_jinv_try", "_du", "_serial")
     #: The arrays with one entry per free-sheet element (the first nw are live).
     WAKE_ARRAYS = ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw")
     #: Scratch of the same length: proximity search, and the free sheet of an attempt.
@@ -183,6 +190,7 @@ class Simulation:
             self.uw_prev[:self.nw] = 1.0
         self.Jinv = np.zeros((2 * (m - 2), 2 * (m - 2)))
         self._jinv_try = self.Jinv.copy()
+        self._du = np.zeros(2 * (m - 2))    # correction not applied to the accepted solve
         self._serial = 0
         self.have_jac = False
         self.jac_h = None
@@ -330,14 +338,15 @@ class Simulation:
         return (self.Z1 + h * self.V1 + 0.5 * h * h * (dV / self.h_prev),
                 self.V1 + (h / self.h_prev) * dV)
 
-    def _local_error(self, h, Zpred, Vpred):
+    def _local_error(self, h, a0, Zpred, Vpred):
         """Scaled estimate of the step's local error (1 = at tolerance), by Milne's device.
 
         Predictor: the second-order extrapolations of zeta (all nodes, so the prescribed
         trailing edge counts: fast kinematics shrink the step) and of h d_t zeta; corrector:
-        the BDF2 solution. Both are O(h^3) accurate, so their difference estimates the local
-        error; ERROR_CONSTANT is its constant-step ratio to BDF2's own. Max norm over nodes
-        of |difference| / (atol + rtol |zeta|). The bound circulation is left out: the
+        the BDF2 solution, as the accepted Newton iterate less the correction the solve did
+        not apply (`membrane.newton`; zero for a prescribed shape). Both are O(h^3) accurate,
+        so their difference estimates the local error; ERROR_CONSTANT is its constant-step
+        ratio to BDF2's own. Max norm over nodes of |difference| / (atol + rtol |zeta|). The bound circulation is left out: the
         discrete shedding gives it a step-to-step ripple that does not shrink with h.
         The difference is first projected onto the lower half of its Chebyshev modes: the
         grid-scale modes (a light membrane's stiff oscillation of the nodes next to the
@@ -346,9 +355,13 @@ class Simulation:
         """
         w = self.work
         num = self.num
-        sz = num.atol + num.rtol * np.abs(w.Z)
+        ni = self.m - 2
+        dZ = np.zeros(self.m, dtype=np.complex128)
+        dZ[1:-1] = self._du[:ni] + 1j * self._du[ni:]
+        Z, Zt = w.Z - dZ, w.Zt - a0 * dZ
+        sz = num.atol + num.rtol * np.abs(Z)
         P = self._lowpass
-        e = max(np.max(np.abs(P @ (w.Z - Zpred)) / sz), np.max(h * np.abs(P @ (w.Zt - Vpred)) / sz))
+        e = max(np.max(np.abs(P @ (Z - Zpred)) / sz), np.max(h * np.abs(P @ (Zt - Vpred)) / sz))
         return ERROR_CONSTANT * e
 
     # ---- stepping ----------------------------------------------------------------
@@ -386,7 +399,7 @@ class Simulation:
         status = SolveStatus(status)
         err = None
         if estimate and status == SolveStatus.CONVERGED:
-            err = self._local_error(h, Zpred, Vpred)
+            err = self._local_error(h, a0, Zpred, Vpred)
         self._serial += 1
         return Attempt(h, t1, zte, status, err, its, nj, nev, a0, gnew, znew, Gam1, absorbed,
                        g_absorbed, jinv, self._serial)
@@ -409,10 +422,14 @@ class Simulation:
         jinv = self._jinv_try
         if reuse:
             jinv[:, :] = self.Jinv
+        n = self.num
+        # fixed steps have no error tolerance: Newton keeps its absolute rule there
+        weighted = not n.fixed_step
         try:
             status, its, nj, nev, gnew, znew = newton(
                 self._unknowns(Zm), zte, self.ops, hist, sheet, self._phys(), True, self.work,
-                jinv, reuse, self.num.newton_tol, self.num.newton_maxit)
+                jinv, reuse, weighted, n.rtol, n.atol,
+                NEWTON_FRACTION if weighted else n.newton_tol, n.newton_maxit, self._du)
         except np.linalg.LinAlgError:      # singular or non-finite Jacobian / flow matrix
             status, its, nj, nev, gnew, znew = SolveStatus.SINGULAR, 0, 1, 0, 0.0, 0j
         return status, its, nj, nev, gnew, znew, jinv

@@ -296,7 +296,7 @@ def test_newton_solve_matches_scipy_root(case):
     tol = 1e-12
     status, its, njac, nev, gnew, znew = newton(u, case["zte"], operators(M), case["hist"],
                                            case["wake"], case["phys"], True, work, Jinv, False,
-                                           tol, 20)
+                                           False, 0.0, 0.0, tol, 20, np.empty(u.size))
     assert status == 0 and njac == 1 and its >= 2
 
     def resid(v):
@@ -314,3 +314,58 @@ def test_newton_solve_matches_scipy_root(case):
     _close(znew, ref["znew"])
     _close(work.q, ref["q"])
     _close(work.p, ref["p"])
+
+
+def _newton(u, c, Jinv, have_jac, weighted, tol, maxit=12, rtol=3e-5, atol=3e-6):
+    dU = np.zeros(u.size)
+    out = newton(u, c["zte"], operators(M), c["hist"], c["wake"], c["phys"], True, _work(c),
+                 Jinv, have_jac, weighted, rtol, atol, tol, maxit, dU)
+    return out[:4], dU
+
+
+def _weighted_error(u, ustar, rtol=3e-5, atol=3e-6):
+    """The step's error norm of u - ustar: max over nodes of |dzeta| / (atol + rtol |zeta|)."""
+    d = u - ustar
+    return np.max(np.hypot(d[:NI], d[NI:]) / (atol + rtol * np.hypot(ustar[:NI], ustar[NI:])))
+
+
+def test_weighted_newton_stops_at_the_first_iterate_within_the_fraction(case):
+    ustar = case["u"].copy()
+    status, *_ = _newton(ustar, case, np.empty((2 * NI, 2 * NI)), False, False, 1e-14, 30)[0]
+    assert status == 0
+
+    def iterate(k):     # the k-th quasi-Newton iterate (the same sequence whatever the rule)
+        u = case["u"].copy()
+        _newton(u, case, np.empty((2 * NI, 2 * NI)), False, False, 1e-30, k)
+        return u
+
+    for frac in (0.2, 0.02, 1e-3):
+        u = case["u"].copy()
+        (status, its, njac, nev), dU = _newton(u, case, np.empty((2 * NI, 2 * NI)), False,
+                                               True, frac)
+        assert status == 0 and njac == 1 and nev == its + 2
+        assert _weighted_error(u, ustar) < frac                   # error within the fraction
+        assert _weighted_error(iterate(its - 1), ustar) > frac    # and not one iteration more
+        # the correction left unapplied brings u closer still (the error estimate adds it)
+        assert _weighted_error(u - dU, ustar) < 0.1 * _weighted_error(u, ustar)
+
+
+def test_weighted_newton_gives_up_a_diverging_iteration_promptly(case):
+    Jinv = np.empty((2 * NI, 2 * NI))
+    u = case["u"].copy()
+    assert _newton(u, case, Jinv, False, True, 0.2)[0][0] == 0
+    # a stale inverse Jacobian of the wrong sign: given up and rebuilt at once, where the
+    # absolute rule iterates on it first
+    its = {}
+    for weighted in (True, False):
+        (status, its[weighted], njac, nev), _ = _newton(case["u"].copy(), case, -Jinv, True,
+                                                        weighted, 0.2 if weighted else 1e-10)
+        assert status == 0 and njac == 1
+    assert its[True] <= 3 < its[False]
+    # a guess from which the iteration diverges with a fresh Jacobian: a failed solve after
+    # one correction (the absolute rule needs three to see it)
+    u0 = case["u"].copy()
+    u0[NI:] += 0.3 * np.sin(np.linspace(0.0, np.pi, NI))
+    (status, its, njac, nev), _ = _newton(u0.copy(), case, np.empty_like(Jinv), False, True, 0.2)
+    assert status == 1 and its == 1 and njac == 1
+    assert _newton(u0.copy(), case, np.empty_like(Jinv), False, False, 1e-10)[0][0] == 1
