@@ -7,7 +7,8 @@ depend on the machine; wall time is indicative only. --save writes the rows as J
 --compare BEFORE.json prints (and with --write puts into docs/performance.md) the two side by
 side with the relative changes of y_dist and t1.
 
-    python benchmarks/newton_counts.py [--tf 500] [--save after.json] [--compare before.json] [--write]
+    python benchmarks/newton_counts.py [--tf 500] [--save after.json | --load after.json]
+                                       [--compare before.json] [--write]
 """
 import argparse
 import json
@@ -66,9 +67,9 @@ def _summary(rows):
             f"{sum(r['jac'] for r in rows)} Jacobians, wall {sum(r['wall'] for r in rows):.0f} s")
 
 
-def table(before, after, tf):
+def table(before, after, tf, where):
     head = "steps, rejected, residuals/step, Jacobians, class, y_dist, t1"
-    lines = [f"machine: {machine()}; t_f = {tf:g}", "",
+    lines = [f"machine: {where}; t_f = {tf:g}", "",
              "| R1 | R3 | T0 | A | tack_time | xi | before: " + head + " | after: " + head
              + " | y_dist change | t1 change |", "|---|---|---|---|---|---|---|---|---|---|"]
     for b, a in zip(before, after):
@@ -88,6 +89,7 @@ def main():
     ap.add_argument("--fraction", type=float,
                     help="Newton's fraction of the local error tolerance (default: the solver's)")
     ap.add_argument("--save", help="write the rows to this JSON file")
+    ap.add_argument("--load", help="take the rows from this JSON file (--save) instead of running")
     ap.add_argument("--compare", help="JSON rows of an earlier measurement (the 'before')")
     ap.add_argument("--write", action="store_true",
                     help="with --compare: write the table into docs/performance.md")
@@ -95,9 +97,14 @@ def main():
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     if args.fraction is not None:
         simulation.NEWTON_FRACTION = args.fraction
-    print(f"machine: {machine()}; t_f = {args.tf:g}; Newton fraction "
-          f"{simulation.NEWTON_FRACTION:g}", flush=True)
-    rows = measure(args.tf)
+    if args.load:
+        saved = json.loads(Path(args.load).read_text())
+        args.tf, rows = saved["tf"], saved["rows"]
+        print(f"machine: {saved['machine']}; t_f = {args.tf:g} (rows of {args.load})")
+    else:
+        print(f"machine: {machine()}; t_f = {args.tf:g}; Newton fraction "
+              f"{simulation.NEWTON_FRACTION:g}", flush=True)
+        rows = measure(args.tf)
     print(_summary(rows))
     if args.save:
         Path(args.save).write_text(json.dumps(dict(tf=args.tf, machine=machine(), rows=rows)))
@@ -105,7 +112,7 @@ def main():
         before = json.loads(Path(args.compare).read_text())
         if before["tf"] != args.tf:
             raise SystemExit(f"--compare was measured at t_f = {before['tf']:g}")
-        text = table(before["rows"], rows, args.tf)
+        text = table(before["rows"], rows, args.tf, before["machine"])
         print(text)
         if args.write:
             write_block(Path(__file__).resolve().parents[1] / "docs" / "performance.md",
