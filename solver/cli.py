@@ -141,6 +141,10 @@ def _add_numerics(p):
                    help="no compressive tension: T = max(T0 + R3 (ds/dalpha - 1), 0), a membrane "
                         "without bending rigidity wrinkles instead (docs/method.md; default: "
                         "the elastic law everywhere)")
+    g.add_argument("--R2", type=_ranged("--R2", "R2"), default=DEFAULTS.R2,
+                   help="bending rigidity that regularises a slack membrane: internal force "
+                        "T shat - d_s(R2 kappa) nhat, hinged ends (docs/method.md; 0: none, the "
+                        f"paper's membrane; default {DEFAULTS.R2:g})")
     g.add_argument("--absorb", type=_ranged("--absorb", "absorb"), default=DEFAULTS.absorb,
                    help="a free-sheet element closer to the membrane than this many lengths of "
                         "the nearest panel joins the bound sheet, its circulation kept "
@@ -252,6 +256,7 @@ def _numerics(args):
     try:
         return Numerics(m=args.m, delta=args.delta, delta0=args.delta0, save_dt=args.save_dt,
                         shedding=args.shedding, absorb=args.absorb, wrinkling=args.wrinkling,
+                        R2=args.R2,
                         **chosen).validate()
     except ValueError as exc:
         raise InputError(_flag_names(str(exc))) from None

@@ -62,17 +62,25 @@ FreeSheet.__doc__ = """First nw elements of the free sheet (positions, circulati
 radii), the squared radius and placement of the element shed this step (point model), the
 step dt, and segment = True for the segment model of the newest vorticity (docs/method.md)."""
 
-Phys = namedtuple("Phys", "R1 R3 T0 T_floor", defaults=(-np.inf,))
-Phys.__doc__ = """Membrane parameters (eq. (4), eq:membrane) and the smallest tension the membrane
+Phys = namedtuple("Phys", "R1 R3 T0 T_floor R2", defaults=(-np.inf, 0.0))
+Phys.__doc__ = """Membrane parameters (eq. (4), eq:membrane), the smallest tension the membrane
 carries: -inf (the elastic law everywhere) or 0 (wrinkling: no compressive tension,
-`Numerics.wrinkling`, docs/method.md)."""
+`Numerics.wrinkling`), and the bending rigidity R2 that regularises a slack membrane
+(0: none, the paper's membrane; `Numerics.R2`); docs/method.md."""
 
-Work = namedtuple("Work", "Z Za Zaa sa shat nhat Zt Ztt R W Kn A b q mu tau Gam Gt p ps Ts dTs")
+
+def membrane_phys(R1, R3, T0, numerics):
+    """`Phys` of a membrane (R1, R3, T0) under the membrane settings of `numerics`."""
+    return Phys(float(R1), float(R3), float(T0), 0.0 if numerics.wrinkling else -np.inf,
+                float(numerics.R2))
+
+Work = namedtuple("Work", "Z Za Zaa sa shat nhat Zt Ztt R W Kn A b q mu tau Gam Gt p ps Ts dTs M dM")
 Work.__doc__ = """Arrays filled by `evaluate`: geometry (Z, d_alpha Z, d_alpha^2 Z, stretch sa,
 tangent shat, normal nhat), velocity and acceleration (Zt, Ztt), remainder matrix R, free-sheet
 velocity W (input), kernel of the newest element Kn, flow system A x = b, bound sheet q,
 mean tangential velocity mu, tangential membrane velocity tau, Gamma(alpha) and its rate,
-[p] and [p] sqrt(1 - alpha^2), tension vector T shat and its derivative."""
+[p] and [p] sqrt(1 - alpha^2), internal force (tension and bending shear) and its derivative,
+bending moment R2 kappa and its derivative."""
 
 
 def operators(m):
@@ -95,7 +103,7 @@ def make_work(m):
     return Work(c(), c(), c(), r(), c(), c(), c(), c(),
                 np.zeros((m, m), dtype=np.complex128), c(), c(),
                 np.zeros((m + 1, m + 1)), np.zeros(m + 1),
-                r(), r(), r(), r(), r(), r(), r(), c(), c())
+                r(), r(), r(), r(), r(), r(), r(), c(), c(), r(), r())
 
 
 def no_free_sheet(d2new=1.0):
@@ -118,8 +126,8 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     alpha, sq, D, P, G, wcheb, top, inv_da = ops
     a0, a1, a2, Z1, Z2, V1, V2, Gam1, Gam2 = hist
     zw, gw, d2w, nw, d2new, place, dt, segment = wake
-    R1, R3, T0, T_floor = phys
-    Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs = work
+    R1, R3, T0, T_floor, R2 = phys
+    Z, Za, Zaa, sa, shat, nhat, Zt, Ztt, R, W, Kn, A, b, q, mu, tau, Gam, Gt, p, ps, Ts, dTs, M, dM = work
     m = alpha.size
     ni = m - 2
     Z[0] = -1.0 + 0j
@@ -178,6 +186,15 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     # membrane equation (eq. (4)) at interior nodes
     for i in range(m):
         Ts[i] = max(T0 + R3 * (sa[i] - 1.0), T_floor) * shat[i]
+    if R2 > 0.0:
+        # bending: internal force T shat - d_s(R2 kappa) nhat, hinged ends (no moment there)
+        for i in range(m):
+            M[i] = R2 * (np.conj(Za[i]) * Zaa[i]).imag / sa[i] ** 3
+        M[0] = 0.0
+        M[m - 1] = 0.0
+        matvec_real(D, M, dM)
+        for i in range(m):
+            Ts[i] -= dM[i] / sa[i] * nhat[i]
     matvec(D, Ts, dTs)
     for k in range(ni):
         i = k + 1

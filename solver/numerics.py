@@ -33,6 +33,7 @@ class Numerics:
     dt_max: float = 0.1         # largest adaptive step
     dt_min: float = 1e-6        # an adaptive step that must go below this ends the run
     wrinkling: bool = False     # True: no compressive tension, T = max(T0 + R3 (ds/dalpha - 1), 0)
+    R2: float = 0.0             # bending rigidity that regularises a slack membrane (0: none, the paper's membrane)
     absorb: float = 0.0         # free-sheet element closer to the membrane than absorb x panel length joins the bound sheet (0: never)
 
     def validate(self):

@@ -100,6 +100,7 @@ NUMERICS = {
     "dt_max": Range(0, 1, lo_open=True),
     "dt_min": Range(0, 1, lo_open=True),
     "absorb": Range(0, 2),
+    "R2": Range(0, 1),
 }
 
 #: Physical parameters and run times (CLI flags; config grids may ask for less).

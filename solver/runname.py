@@ -16,9 +16,9 @@ NAME_KEYS = {"R1": "R1", "R3": "R3", "T0": "T0", "A": "A", "tack": "tack_time", 
 #: Numerics-tag keys -> attribute names; the times depend on the kind of run.
 TAG_KEYS = {"m": "m", "dt": "dt", "rtol": "rtol", "atol": "atol", "dtmax": "dt_max",
             "dtmin": "dt_min", "delta": "delta", "save": "save_dt", "delta0": "delta0",
-            "absorb": "absorb"}
+            "absorb": "absorb", "bend": "R2"}
 #: Tag settings a file written before they existed does not record: their defaults.
-TAG_DEFAULTS = {"absorb": 0.0, "wrinkling": 0}
+TAG_DEFAULTS = {"absorb": 0.0, "R2": 0.0, "wrinkling": 0}
 TAG_TIMES = {"steady": {"steadytf": "t_f"}, "tack": {"ti": "t_i", "tf": "t_f"}}
 
 _NUMBER = r"-?[0-9]+(?:\.[0-9]+)?(?:e[-+][0-9]+)?"

@@ -16,7 +16,7 @@ import numpy as np
 from . import chebyshev as ch
 from .bound_sheet import sheet_velocity_at
 from .forces import forces
-from .membrane import (FreeSheet, History, Phys, evaluate, fold_record, make_work, newton,
+from .membrane import (FreeSheet, History, evaluate, fold_record, make_work, membrane_phys, newton,
                        operators, rest_history)
 from .wake import (absorbed_elements, absorbed_history_offset, blob_radii, coarsen,
                    nearest_beside, wake_self_velocity, wake_velocity_at)
@@ -169,7 +169,7 @@ class Simulation:
         return np.concatenate([Z[1:-1].real, Z[1:-1].imag])
 
     def _phys(self):
-        return Phys(self.R1, self.R3, self.T0, 0.0 if self.num.wrinkling else -np.inf)
+        return membrane_phys(self.R1, self.R3, self.T0, self.num)
 
     def set_grid(self, t0, dt, n):
         """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n."""

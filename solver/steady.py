@@ -1,7 +1,7 @@
 """Direct Newton solve of the steady, wake-free problem (docs/method.md)."""
 import numpy as np
 
-from .membrane import Phys, evaluate, jacobian, make_work, no_free_sheet, operators, rest_history
+from .membrane import evaluate, jacobian, make_work, membrane_phys, no_free_sheet, operators, rest_history
 
 
 def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
@@ -21,7 +21,7 @@ def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
     J = np.empty((n, n))
     hist = rest_history(np.zeros(m, dtype=np.complex128))
     wake = no_free_sheet()
-    phys = Phys(0.0, float(R3), float(T0))
+    phys = membrane_phys(0.0, R3, T0, numerics)
 
     def resid(v):
         evaluate(v, zte, ops, hist, wake, phys, False, work, F)

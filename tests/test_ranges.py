@@ -27,7 +27,7 @@ FLAGS = {"--m": "m", "--dt": "dt", "--delta": "delta", "--delta0": "delta0", "--
          "--A": "A", "--bump": "bump", "--tf": "t_f", "--tack-time": "tack_time",
          "--xi": "xi", "--sigma": "sigma", "--chord": "chord", "--ti": "t_i",
          "--rtol": "rtol", "--atol": "atol", "--dt-max": "dt_max", "--dt-min": "dt_min",
-         "--absorb": "absorb", "--wake-save-dt": "wake_save_dt"}
+         "--absorb": "absorb", "--R2": "R2", "--wake-save-dt": "wake_save_dt"}
 
 
 def _probes(rng, extra=()):

@@ -44,9 +44,10 @@ def numerics_kwargs(numerics):
     solver CLI receives them; common.smk's numerics_args turns them into its flags."""
     keys = ["m", "delta", "delta0", "save_dt", "shedding"]
     keys += ["fixed_step", "dt"] if numerics["fixed_step"] else ["rtol", "atol", "dt_max", "dt_min"]
-    # absorb and wrinkling only when set, so that the commands of runs without them stay
-    # as they were
+    # absorb, R2 and wrinkling only when set, so that the commands of runs without them
+    # stay as they were
     keys += ["absorb"] if numerics.get("absorb", 0.0) else []
+    keys += ["R2"] if numerics.get("R2", 0.0) else []
     keys += ["wrinkling"] if numerics.get("wrinkling", False) else []
     return {k: numerics[k] for k in keys}
 
