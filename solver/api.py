@@ -42,12 +42,15 @@ def _step_history(sim, frames):
 
 def _failure(status, reason, series, alpha):
     """Attributes naming what happened before a failed run stopped
-    (`diagnostics.failure_mechanism`): failure_mechanism ('' for a completed run) and
-    failure_t, the time of that event."""
+    (`diagnostics.failure_mechanism`): failure_mechanism ('' for a completed run),
+    failure_t, the time of that event, and status_reason, the solver's reason followed by
+    that event, so that the one line a user reads names the physical cause."""
     if status != "failed":
-        return dict(failure_mechanism="", failure_t=np.nan)
+        return dict(status_reason=reason, failure_mechanism="", failure_t=np.nan)
     mech, t_ev = failure_mechanism(series, alpha, reason)
-    return dict(failure_mechanism=mech, failure_t=t_ev)
+    if np.isfinite(t_ev):
+        reason = f"{reason}; before it: {mech} at t = {t_ev:.2f}"
+    return dict(status_reason=reason, failure_mechanism=mech, failure_t=t_ev)
 
 
 def _y_defl(Z):
@@ -122,7 +125,7 @@ def simulate_steady(R3, T0, A, R1=DEFAULTS.steady_R1, tf=DEFAULTS.steady_t_f, nu
         else:
             reason = "steady polish did not converge; last row is the ramp state"
     series = _series(frames)
-    attrs = dict(kind="steady", status=status, status_reason=reason,
+    attrs = dict(kind="steady", status=status,
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=float(R3), T0=float(T0),
                  A=float(A), eta=kin.eta, t_f=float(tf), bump=float(bump),
                  steady_converged=int(converged), ramp_lift_end=float(lift_ramp),
@@ -195,7 +198,7 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=DEFAU
                                  checkpoint=checkpoint, checkpoint_every=checkpoint_every,
                                  meta=meta, snapshots=snaps, wake_save_dt=wake_save_dt)
     series = _series(frames)
-    attrs = dict(kind="tack", status=status, status_reason=reason,
+    attrs = dict(kind="tack", status=status,
                  t_reached=float(frames[-1]["t"]), R1=float(R1), R3=R3, T0=T0, A=A,
                  tack_time=float(tack_time), xi=float(xi), sigma=float(sigma),
                  chord=float(chord), t_i=float(t_i), t_f=float(tf), initial=str(initial_path),

@@ -4,7 +4,8 @@ Unknowns of one implicit step: the interior node positions u = (x_1..x_{m-2}, y_
 For a given u the flow is linear: `evaluate` solves the bound-sheet system for q and the
 shed circulation, computes [p] and returns the residual of
     R1 d_tt zeta - d_alpha(T shat) + [p] ds/dalpha nhat = 0,   T = T0 + R3 (ds/dalpha - 1)
-at the interior nodes (with `Phys.T_floor`: T = max(T0 + R3 (ds/dalpha - 1), T_floor)).
+at the interior nodes (with `Phys.T_floor`: T = max(T0 + R3 (ds/dalpha - 1), T_floor); with
+`Phys.R2` > 0 the internal force T shat gains the bending shear -d_s(R2 kappa) nhat).
 Time derivatives are variable-step BDF2:
     d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}.
 Argument bundles are namedtuples (numba compiles them like tuples, Python reads fields by name):
@@ -121,6 +122,21 @@ def rest_history(Z):
 
 
 @jit
+def add_bending_shear(D, Za, Zaa, sa, nhat, R2, M, dM, Ts):
+    """Ts += -d_s(M) nhat: the shear force of the bending moment M = R2 kappa (Kirchhoff rod,
+    kappa = Im(conj(z_alpha) z_alphaalpha) / |z_alpha|^3), with hinged ends (M = 0 there).
+    At small slopes its d_alpha is -R2 d_alpha^4 y in y. Fills M and dM = d_alpha M."""
+    m = M.size
+    for i in range(m):
+        M[i] = R2 * (np.conj(Za[i]) * Zaa[i]).imag / sa[i] ** 3
+    M[0] = 0.0
+    M[m - 1] = 0.0
+    matvec_real(D, M, dM)
+    for i in range(m):
+        Ts[i] -= dM[i] / sa[i] * nhat[i]
+
+
+@jit
 def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     """Residual F(u) (length 2(m-2)); fills `work`. Returns (Gamma_new, z_new)."""
     alpha, sq, D, P, G, wcheb, top, inv_da = ops
@@ -187,14 +203,7 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     for i in range(m):
         Ts[i] = max(T0 + R3 * (sa[i] - 1.0), T_floor) * shat[i]
     if R2 > 0.0:
-        # bending: internal force T shat - d_s(R2 kappa) nhat, hinged ends (no moment there)
-        for i in range(m):
-            M[i] = R2 * (np.conj(Za[i]) * Zaa[i]).imag / sa[i] ** 3
-        M[0] = 0.0
-        M[m - 1] = 0.0
-        matvec_real(D, M, dM)
-        for i in range(m):
-            Ts[i] -= dM[i] / sa[i] * nhat[i]
+        add_bending_shear(D, Za, Zaa, sa, nhat, R2, M, dM, Ts)
     matvec(D, Ts, dTs)
     for k in range(ni):
         i = k + 1

@@ -137,3 +137,17 @@ def test_failure_mechanism_takes_the_first_event():
     mech, t = failure_mechanism(S, a, "Newton did not converge", 10)
     assert mech == "unclassified" and math.isnan(t)
     assert failure_mechanism({"t": np.zeros(1)}, a)[0] == ""
+
+
+def test_the_reason_of_a_failed_run_names_the_event_before_it():
+    from solver.api import _failure
+    S, a = _series([0.1, 0.2, 2.0, 3.0], [np.nan, np.nan, np.nan, 1e-4])
+    out = _failure("failed", "Newton did not converge at t = 3.1", S, a)
+    assert out["status_reason"] == ("Newton did not converge at t = 3.1; before it: "
+                                    "fold, leading edge at t = 2.00")
+    assert out["failure_mechanism"] == "fold, leading edge" and out["failure_t"] == 2.0
+    S, a = _series([0.1, 0.2], [np.nan, np.nan])
+    assert _failure("failed", "Newton did not converge", S, a)["status_reason"] == (
+        "Newton did not converge")                      # nothing recorded: the reason alone
+    done = _failure("completed", "", S, a)
+    assert done["status_reason"] == "" and done["failure_mechanism"] == ""

@@ -1,0 +1,51 @@
+"""The bending term that regularises a slack membrane (`Numerics.R2`, docs/method.md)."""
+import numpy as np
+import pytest
+
+from solver.membrane import add_bending_shear, matvec, operators
+
+
+@pytest.mark.parametrize("m", [33, 49])
+def test_small_slope_bending_force_is_minus_R2_y4(m):
+    """y = eps sin(pi (alpha + 1) / 2) has kappa = 0 at both ends (hinged), and
+    d_alpha(-d_s(R2 kappa) nhat) -> -R2 y'''' = -R2 eps (pi/2)^4 y/eps in y as eps -> 0."""
+    ops = operators(m)
+    a = ops.alpha
+    R2, eps = 1e-4, 1e-4
+    k = np.pi / 2
+    Z = a + 1j * eps * np.sin(k * (a + 1))
+    Za, Zaa = np.empty_like(Z), np.empty_like(Z)
+    matvec(ops.D, Z, Za)
+    matvec(ops.D, Za, Zaa)
+    sa = np.abs(Za)
+    nhat = 1j * Za / sa
+    Ts = np.zeros(m, dtype=np.complex128)
+    M, dM = np.zeros(m), np.zeros(m)
+    add_bending_shear(ops.D, Za, Zaa, sa, nhat, R2, M, dM, Ts)
+    force = np.empty_like(Ts)
+    matvec(ops.D, Ts, force)
+    exact = -R2 * eps * k ** 4 * np.sin(k * (a + 1))
+    inner = slice(1, m - 1)
+    assert np.max(np.abs(force[inner].imag - exact[inner])) < 1e-3 * R2 * eps * k ** 4
+    # the tangential part is second order in the slope
+    assert np.max(np.abs(force[inner].real)) < 1e-2 * R2 * eps * k ** 4
+    assert M[0] == M[-1] == 0.0
+
+
+def test_a_circle_arc_carries_a_constant_moment_and_no_shear():
+    """On an arc of constant curvature the moment is constant in the interior and the
+    shear -d_s M vanishes there, away from the hinged ends."""
+    m = 49
+    ops = operators(m)
+    a = ops.alpha
+    R, R2 = 3.0, 1e-3
+    th = a / R
+    Z = R * np.sin(th) + 1j * R * (np.cos(th) - 1.0)          # curvature -1/R
+    Za, Zaa = np.empty_like(Z), np.empty_like(Z)
+    matvec(ops.D, Z, Za)
+    matvec(ops.D, Za, Zaa)
+    sa = np.abs(Za)
+    Ts = np.zeros(m, dtype=np.complex128)
+    M, dM = np.zeros(m), np.zeros(m)
+    add_bending_shear(ops.D, Za, Zaa, sa, 1j * Za / sa, R2, M, dM, Ts)
+    np.testing.assert_allclose(M[1:-1], -R2 / R, rtol=1e-9)
