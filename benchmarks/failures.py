@@ -1,6 +1,6 @@
 """Every failed tack of a build, with what the run recorded before it stopped.
 
-    python benchmarks/failures.py [RESULTS ...] [--window 2] [--figure PNG] [--doc FILE]
+    python benchmarks/failures.py [RESULTS ...] [--window 2] [--figure PNG] [--doc FILE [--block NAME]]
     python benchmarks/failures.py --compare LABEL=FOLDER LABEL=FOLDER ... [--doc FILE]
 
 RESULTS are results folders (default: results/, the paper preset); every tack file below
@@ -180,6 +180,8 @@ def main(argv=None):
     p.add_argument("--figure", help="write a PNG of the first failures of each mechanism")
     p.add_argument("--doc", help="markdown file whose block 'failures' (with --compare: "
                                  "'failures_compare') gets the output")
+    p.add_argument("--block", help="name of the block of --doc that gets the output (default "
+                                   "'failures', with --compare 'failures_compare')")
     p.add_argument("--compare", nargs="+", metavar="LABEL=FOLDER",
                    help="compare the runs of several folders, the first the reference")
     args = p.parse_args(argv)
@@ -188,7 +190,7 @@ def main(argv=None):
         text = f"machine: {machine()}\n\n" + compare(settings)
         print(text)
         if args.doc:
-            write_block(args.doc, "failures_compare", text)
+            write_block(args.doc, args.block or "failures_compare", text)
         return
     rows = []
     for path, res in failed_runs(args.results):
@@ -205,7 +207,7 @@ def main(argv=None):
     if args.figure and rows:
         figure(rows, args.figure)
     if args.doc:
-        write_block(args.doc, "failures", text)
+        write_block(args.doc, args.block or "failures", text)
 
 
 if __name__ == "__main__":

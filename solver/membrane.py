@@ -213,13 +213,18 @@ def evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F):
     return gnew, znew
 
 
+#: Relative step of the forward-difference Jacobian: about sqrt(machine epsilon), which
+#: balances truncation against the round-off of F.
+FD_STEP = 1e-7
+
+
 @jit
 def jacobian(u, zte, ops, hist, wake, phys, unsteady, work, F0, J):
     """Forward-difference Jacobian of `evaluate` at u (F0 = F(u) on entry)."""
     n = u.size
     F1 = np.empty(n)
     for c in range(n):
-        h = 1e-7 * max(1.0, abs(u[c]))
+        h = FD_STEP * max(1.0, abs(u[c]))
         old = u[c]
         u[c] = old + h
         evaluate(u, zte, ops, hist, wake, phys, unsteady, work, F1)
