@@ -50,6 +50,9 @@ def load(path):
     except (OSError, KeyError, ValueError, EOFError) as exc:
         raise ValueError(f"unreadable checkpoint {path}: {exc}") from None
     sc = header["scalars"]
+    missing = [k for k in STATE_SCALARS if k not in sc]
+    if missing:     # written by a version that kept less state: start afresh, not crash
+        raise ValueError(f"unreadable checkpoint {path}: it has no {', '.join(missing)}")
     state.update(sc)
     if state["jac_h"] is not None:
         state["jac_h"] = float(state["jac_h"])

@@ -72,6 +72,28 @@ def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
     assert a.nw == b.nw and np.array_equal(a.gw[:a.nw], b.gw[:b.nw])
 
 
+def test_a_checkpoint_without_some_state_is_unreadable_not_a_crash(steady_file, tmp_path):
+    """A checkpoint from a version that kept fewer state scalars is refused with
+    ValueError, which the run loop reports and then starts afresh."""
+    import json
+    from solver.io import load
+    st = load(steady_file)
+    Z0 = st.series["x"][-1] + 1j * st.series["y"][-1]
+    sim = Simulation(1.0, 10.0, 1.0, Tack(10.0, 10.0, xi=0.2), Numerics(**NUM), Z0)
+    path = tmp_path / "c.npz"
+    ckpt.save(path, sim, [sim.frame() | {"wall_time": 0.0}], 0, {"x": 1})
+    with np.load(path) as z:
+        arrays = dict(z)
+    header = json.loads(str(arrays["header"]))
+    del header["scalars"]["n_resid"]
+    arrays["header"] = np.array(json.dumps(header))
+    old = tmp_path / "old.npz"
+    with open(old, "wb") as fh:
+        np.savez(fh, **arrays)
+    with pytest.raises(ValueError, match="n_resid"):
+        ckpt.load(old)
+
+
 def test_every_attribute_is_declared_state_or_rebuilt(steady_file):
     """A new attribute must be declared: checkpointed (STATE_*) or rebuilt by the constructor."""
     from solver.io import load

@@ -14,8 +14,9 @@ REPO = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 TARGET = "tables"
-#: Longer tacks than the preset's, so that a signal 2 s into a tack job finds it running.
-LONG_TACKS = "tack: {t_i: 2, t_f: 1500}\n"
+#: Longer tacks than the preset's, so that a signal 2 s into a tack job finds it running
+#: (each job takes several seconds), whatever the machine.
+LONG_TACKS = "tack: {t_i: 2, t_f: 3000}\n"
 
 
 def command(results):
@@ -34,7 +35,7 @@ def build(results):
 
 def interrupted_build(results, sig, group=True):
     """Start the build in its own process group and send `sig`, while the first tack job
-    runs (~8 s), to the whole group (Ctrl-C in a terminal) or to Snakemake alone (`timeout`,
+    runs, to the whole group (Ctrl-C in a terminal) or to Snakemake alone (`timeout`,
     `kill PID`)."""
     log = results.parent / f"{results.name}.log"
     with open(log, "w") as fh:
