@@ -17,7 +17,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
 
 from solver.api import simulate_steady, simulate_tack  # noqa: E402
-from solver.diagnostics import classify_flip, flip_times, y_dist  # noqa: E402
+from solver.diagnostics import summarize  # noqa: E402
 from solver.io import load, write_result  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
 
@@ -44,10 +44,9 @@ def result(folder, name, run, m, R2):
 
 
 def row(res):
-    s = res.series
-    t, x, y = s["t"], s["x"], s["y"]
-    return dict(status=res.attrs["status"], t=float(t[-1]), y_dist=y_dist(t, x, y),
-                flip=classify_flip(t, x, y), t1=flip_times(t, y)[0], lift=float(s["lift"][-1]))
+    s = summarize(res)
+    return dict(status=s["status"], t=s["t_reached"], y_dist=s["y_dist"], flip=s["flip"],
+                t1=s["t1"], lift=s["lift"])
 
 
 def main(argv=None):

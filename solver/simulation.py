@@ -63,8 +63,8 @@ class PhysicsFailure(Exception):
 
 
 class SolveStatus(IntEnum):
-    """Outcome of a step's solve: `membrane.newton`'s return codes (0, 1), and what the step
-    finds besides (a singular or non-finite system, a runaway state)."""
+    """Outcome of a step's solve: `membrane.newton`'s return codes (CONVERGED, NOT_CONVERGED),
+    and what the step finds besides (a singular or non-finite system, a runaway state)."""
     CONVERGED = 0
     NOT_CONVERGED = 1
     SINGULAR = 2
@@ -84,9 +84,9 @@ _STATUS_TEXT = {SolveStatus.CONVERGED: "converged",
 @dataclass(slots=True)
 class Attempt:
     """One tried step (`Simulation.attempt`): its size, end time and trailing edge, the
-    outcome of its solve, its local error estimate (None when not estimated or not solved),
-    and what `Simulation.commit` needs to take it. Valid until the next attempt: the solved
-    state lives in the simulation's work arrays and trial buffers."""
+    outcome of its solve, its local error estimate, which is None for a failed solve or a step
+    without an estimate, and what `Simulation.commit` needs to take it. Valid until the next
+    attempt: the solved state lives in the simulation's work arrays and trial buffers."""
     h: float
     t1: float
     zte: complex
