@@ -1,13 +1,15 @@
-"""Formerly failing tacks with the bending rigidity R2, at two resolutions.
+"""Formerly failing tacks with the bending rigidity R2: its own parameter, the step and m.
 
 Four runs that stop at the default (R2 = 0): fig. 7(c)'s, fig. 9(d)'s R1 = 100 run, and two
 of the sweep (a leading-edge and a trailing-edge fold). Each runs with R2 from its own steady
-shape (computed with the same R2) to t_f = 500 at m = 49 and m = 97, default numerics
-otherwise; prints status, y_dist, the flip class, t1 and the lift at t_f, and the change
-from m = 49 to m = 97. Result files go to FOLDER and are reused when present (the m = 97
-runs take up to an hour each on one core).
+shape (computed with the same R2) to t_f = 500, at the base setting (R2, m = 49, default
+numerics) and with one thing changed: R2 halved, R2 doubled, the local error tolerance rtol
+divided by 3 (smaller steps), and m = 97 (--m97; up to an hour a run on one core). Prints
+status, y_dist, the flip class, t1 and the lift at t_f of each, then the spread of y_dist and
+of the lift over the R2 variations, over the step variation and over m. Result files go to
+FOLDER and are reused when present.
 
-    python benchmarks/bending_convergence.py [--R2 1e-4] [--folder bending_runs] [--doc FILE]
+    python benchmarks/bending_convergence.py [--R2 1e-4] [--m97] [--folder bending_runs] [--doc FILE]
 """
 import argparse
 import sys
@@ -27,14 +29,25 @@ RUNS = {
     "sweep, leading-edge fold": dict(R1=100.0, R3=10.0, T0=0.01, A=5.0, tack_time=10.0, xi=0.2),
     "sweep, trailing-edge fold": dict(R1=10.0, R3=100.0, T0=0.1, A=20.0, tack_time=10.0, xi=0.2),
 }
-RESOLUTIONS = (49, 97)
+BASE_RTOL = Numerics().rtol
 
 
-def result(folder, name, run, m, R2):
-    stem = "_".join(f"{k}={v:g}" for k, v in run.items())
-    path = Path(folder) / f"{stem}_m{m}_R2={R2:g}.h5"
+def variations(R2, m97):
+    """(label, group, Numerics settings): the base, then one change each."""
+    out = [("base", "base", dict(m=49, R2=R2)),
+           ("R2 / 2", "R2", dict(m=49, R2=R2 / 2)),
+           ("R2 x 2", "R2", dict(m=49, R2=R2 * 2)),
+           ("rtol / 3", "step", dict(m=49, R2=R2, rtol=BASE_RTOL / 3))]
+    if m97:
+        out.append(("m = 97", "m", dict(m=97, R2=R2)))
+    return out
+
+
+def result(folder, run, settings):
+    stem = "_".join(f"{k}={v:g}" for k, v in {**run, **settings}.items())
+    path = Path(folder) / f"{stem}.h5"
     if not path.exists():
-        num = Numerics(m=m, R2=R2)
+        num = Numerics(**settings)
         steady = simulate_steady(run["R3"], run["T0"], run["A"], numerics=num, progress=False)
         res = simulate_tack(steady, run["R1"], run["tack_time"], xi=run["xi"], numerics=num,
                             progress=False)
@@ -49,25 +62,37 @@ def row(res):
                 t1=s["t1"], lift=s["lift"])
 
 
+def spread(rows, key):
+    vals = [r[key] for r in rows]
+    return max(vals) - min(vals)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--R2", type=float, default=1e-4, help="bending rigidity (default 1e-4)")
+    p.add_argument("--R2", type=float, default=1e-4, help="base bending rigidity (default 1e-4)")
+    p.add_argument("--m97", action="store_true", help="also run every case at m = 97 (slow)")
     p.add_argument("--folder", default="bending_runs", help="result files (default bending_runs)")
-    p.add_argument("--doc", help="markdown file whose block 'bending_convergence' gets the table")
+    p.add_argument("--doc", help="markdown file whose block 'bending_convergence' gets the tables")
     args = p.parse_args(argv)
-    lines = [f"machine: {machine()}", "", f"R2 = {args.R2:g}, t_f = 500", "",
-             "| run | m | status | y_dist | flip | t1 | lift at t_f |", "|---|---|---|---|---|---|---|"]
+    var = variations(args.R2, args.m97)
+    lines = [f"machine: {machine()}", "",
+             f"base: R2 = {args.R2:g}, m = 49, rtol = {BASE_RTOL:g}; t_f = 500", "",
+             "| run | setting | status | y_dist | flip | t1 | lift at t_f |",
+             "|---|---|---|---|---|---|---|"]
+    summary = ["", "Spread (largest minus smallest) against the base, by what changed:", "",
+               "| run | changed | flip class | y_dist spread | lift spread |", "|---|---|---|---|---|"]
     for name, run in RUNS.items():
         rows = {}
-        for m in RESOLUTIONS:
-            rows[m] = r = row(result(args.folder, name, run, m, args.R2))
-            lines.append(f"| {name} | {m} | {r['status']} (t = {r['t']:g}) | {r['y_dist']:.4f} | "
-                         f"{r['flip']} | {r['t1']:.2f} | {r['lift']:.3f} |")
-        a, b = rows[RESOLUTIONS[0]], rows[RESOLUTIONS[1]]
-        lines.append(f"| {name} | change | | {abs(b['y_dist'] - a['y_dist']):.1e} | "
-                     f"{'same' if a['flip'] == b['flip'] else 'differs'} | "
-                     f"{abs(b['t1'] / a['t1'] - 1):.1%} | {abs(b['lift'] / a['lift'] - 1):.1%} |")
-    text = "\n".join(lines)
+        for label, group, settings in var:
+            rows[label] = r = row(result(args.folder, run, settings))
+            lines.append(f"| {name} | {label} | {r['status']} (t = {r['t']:g}) | "
+                         f"{r['y_dist']:.4f} | {r['flip']} | {r['t1']:.2f} | {r['lift']:.3f} |")
+        for group in dict.fromkeys(g for _, g, _ in var[1:]):
+            sel = [rows["base"]] + [rows[lb] for lb, g, _ in var if g == group]
+            same = len({r["flip"] for r in sel}) == 1
+            summary.append(f"| {name} | {group} | {'same' if same else 'differs'} | "
+                           f"{spread(sel, 'y_dist'):.1e} | {spread(sel, 'lift'):.1e} |")
+    text = "\n".join(lines + summary)
     print(text)
     if args.doc:
         write_block(args.doc, "bending_convergence", text)

@@ -227,6 +227,12 @@ class _Kinematics:
         """d2C/dt2 (zero wherever it exists: the chord schedule is piecewise linear)."""
         return self.state(t)[5]
 
+    def at_rest_from(self, t):
+        """True when Theta and C are at their final values from time t on, so that
+        `te_position` returns one and the same number for every time >= t (the same
+        floating-point expressions as `state`, which are monotone in t)."""
+        return False
+
     def te_position(self, t):
         """Trailing-edge position zeta(1, t) = -1 + C(t) exp(i Theta(t)) (complex)."""
         th, _, _, c, _, _ = self.state(t)
@@ -257,6 +263,9 @@ class Ramp(_Kinematics):
         c = np.full_like(s, 2.0)
         z = np.zeros_like(s)
         return tuple(_out(t, v) for v in (th, th1, th2, c, z, z.copy()))
+
+    def at_rest_from(self, t):
+        return float(t) >= 50.0 * self.eta
 
     def attrs(self):
         """Parameters for the HDF5 file (A in degrees)."""
@@ -335,6 +344,12 @@ class Tack(_Kinematics):
             c1 = np.zeros_like(u)
         c2 = np.zeros_like(u)
         return tuple(_out(t, v) for v in (th, th1, th2, c, c1, c2))
+
+    def at_rest_from(self, t):
+        t = float(t)
+        if not (t - self.tack_start) / self.tack_time >= 1.0:
+            return False
+        return not self.slack or (t - self.t_i) / self.t_s >= 1.0
 
     def breakpoints(self):
         """Start and end of the tack and, for the slack sail, of the chord shortening."""

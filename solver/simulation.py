@@ -252,9 +252,13 @@ class Simulation:
         return membrane_phys(self.R1, self.R3, self.T0, self.num)
 
     def set_grid(self, t0, dt, n):
-        """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n."""
-        tg = t0 + dt * np.arange(n + 1)
-        self._grid = (t0, dt, np.asarray(self.kin.te_position(tg), dtype=np.complex128))
+        """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n
+        (one evaluation once the motion has ended: most of a run's grids)."""
+        if self.kin.at_rest_from(t0):
+            z = np.full(n + 1, self.kin.te_position(t0), dtype=np.complex128)
+        else:
+            z = np.asarray(self.kin.te_position(t0 + dt * np.arange(n + 1)), dtype=np.complex128)
+        self._grid = (t0, dt, z)
 
     def _grid_index(self, t):
         """Index of t in the precomputed trailing-edge grid, or None."""

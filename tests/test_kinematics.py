@@ -67,6 +67,23 @@ def test_constant_before_and_after(A, tack_time, xi, sigma, chord):
     assert tack.tack_end == pytest.approx(tack.tack_start + tack_time)
 
 
+@pytest.mark.parametrize("kin", [Tack(5, 10), Tack(20, 80, xi=0.2, sigma=0.4),
+                                 Tack(10, 10, xi=-0.2, chord=1.9), Ramp(10)],
+                         ids=["tack", "overshoot", "slack", "ramp"])
+def test_at_rest_from_means_one_trailing_edge_position(kin):
+    """Where at_rest_from(t) holds, te_position is the same number at every later time
+    (bitwise: the step grids fill it from one evaluation); never during the motion."""
+    end = kin.breakpoints()[-1] if kin.breakpoints() else 50.0 * kin.eta
+    during = np.linspace(0.0, end, 400, endpoint=False)
+    assert not any(kin.at_rest_from(t) for t in during)
+    t0 = np.nextafter(end, np.inf)
+    for start in (end, t0, end + 0.1, end + 123.456):
+        if kin.at_rest_from(start):
+            later = start + np.concatenate([[0.0], np.geomspace(1e-12, 500.0, 300)])
+            assert np.all(kin.te_position(later) == kin.te_position(start))
+    assert kin.at_rest_from(end + 0.1)
+
+
 def test_offset_xi_sign_at_mid_tack():
     mid = 5.0 + 0.5 * 10.0
     up, zero, down = (Tack(10.0, 10.0, xi=xi).theta(mid) for xi in (0.2, 0.0, -0.2))
