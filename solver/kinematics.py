@@ -233,6 +233,14 @@ class _Kinematics:
         floating-point expressions as `state`, which are monotone in t)."""
         return False
 
+    def te_position_at_rest(self, t):
+        """`te_position(t)` for a t where `at_rest_from(t)` holds: the one position of the
+        rest of the run, evaluated once."""
+        z = getattr(self, "_te_rest", None)
+        if z is None:
+            z = self._te_rest = complex(self.te_position(float(t)))
+        return z
+
     def te_position(self, t):
         """Trailing-edge position zeta(1, t) = -1 + C(t) exp(i Theta(t)) (complex)."""
         th, _, _, c, _, _ = self.state(t)

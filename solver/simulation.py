@@ -19,6 +19,7 @@ from enum import IntEnum
 import numpy as np
 
 from . import chebyshev as ch
+from ._jit import jit
 from .bound_sheet import sheet_velocity_at
 from .forces import forces
 from .membrane import (FreeSheet, History, evaluate, fold_record, make_work, membrane_phys, newton,
@@ -111,6 +112,27 @@ class Attempt:
     @property
     def message(self):
         return f"{self.status.text} at t = {self.t1:.6g} (h = {self.h:.3g})"
+
+
+@jit
+def milne_difference(P, Zc, Ztc, du, a0, h, Zpred, Vpred, atol, rtol):
+    """max over nodes of |P (Z - Zpred)| and h |P (Zt - Vpred)|, each over atol + rtol |Z|,
+    where Z, Zt are the solve's iterate Zc, Ztc less the unapplied correction du (interior
+    nodes: real parts, then imaginary parts) and P is the low-pass projection."""
+    m = Zc.size
+    ni = m - 2
+    e = 0.0
+    for i in range(m):
+        pz = 0j
+        pv = 0j
+        for k in range(m):
+            d = du[k - 1] + 1j * du[ni + k - 1] if 0 < k < m - 1 else 0j
+            pz += P[i, k] * (Zc[k] - d - Zpred[k])
+            pv += P[i, k] * (Ztc[k] - a0 * d - Vpred[k])
+        di = du[i - 1] + 1j * du[ni + i - 1] if 0 < i < m - 1 else 0j
+        sz = atol + rtol * abs(Zc[i] - di)
+        e = max(e, abs(pz) / sz, h * abs(pv) / sz)
+    return e
 
 
 def bdf2_coefficients(h, h_prev):
@@ -255,7 +277,7 @@ class Simulation:
         """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n
         (one evaluation once the motion has ended: most of a run's grids)."""
         if self.kin.at_rest_from(t0):
-            z = np.full(n + 1, self.kin.te_position(t0), dtype=np.complex128)
+            z = np.full(n + 1, self.kin.te_position_at_rest(t0), dtype=np.complex128)
         else:
             z = np.asarray(self.kin.te_position(t0 + dt * np.arange(n + 1)), dtype=np.complex128)
         self._grid = (t0, dt, z)
@@ -357,15 +379,9 @@ class Simulation:
         leading edge) are below the spatial resolution, and BDF2 damps them; resolving
         them in time would only drive the step towards dt_min.
         """
-        w = self.work
         num = self.num
-        ni = self.m - 2
-        dZ = np.zeros(self.m, dtype=np.complex128)
-        dZ[1:-1] = self._du[:ni] + 1j * self._du[ni:]
-        Z, Zt = w.Z - dZ, w.Zt - a0 * dZ
-        sz = num.atol + num.rtol * np.abs(Z)
-        P = self._lowpass
-        e = max(np.max(np.abs(P @ (Z - Zpred)) / sz), np.max(h * np.abs(P @ (Zt - Vpred)) / sz))
+        e = milne_difference(self._lowpass, self.work.Z, self.work.Zt, self._du, a0, h, Zpred,
+                             Vpred, num.atol, num.rtol)
         return ERROR_CONSTANT * e
 
     # ---- stepping ----------------------------------------------------------------
