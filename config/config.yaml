@@ -20,6 +20,7 @@ numerics:
   delta0: 0.001  # blob radius floor of a shed element (segment shedding; docs/convergence.md)
   save_dt: 0.1   # saving interval
   shedding: segment  # newest shed vorticity: segment (behind the TE) or point (blob at the TE)
+  R2: 1.0e-4     # bending rigidity: keeps a slack heavy membrane from crumpling (docs/failures.md); 0 = the paper's membrane (config/membrane.yaml)
 
 # Steady runs (ramp of eq. (13), eq:transientVartheta, eta = 5): figs. 2, 4, 5, 6, 18 and the
 # initial shapes of every tack.

@@ -11,7 +11,7 @@ circulation of the element shed this step (fixed by Kelvin's theorem).
 import numpy as np
 
 from ._jit import jit
-from .wake import INV_2PI_I, blob_sum
+from .wake import INV_2PI_I, blob_radii, blob_sum, wake_self_velocity
 
 
 @jit
@@ -90,3 +90,18 @@ def sheet_velocity_at(z, Zn, wcheb, q, d2, out):
     quadrature of int g/(z - zeta) dalpha = sum_j w_j q_j/(z - zeta_j), squared radius d2[i]
     of the target element), used to advect the free sheet."""
     blob_sum(z, Zn, wcheb * q, Zn.size, np.zeros(Zn.size), d2, out)
+
+
+@jit
+def free_sheet_velocities(zw, gw, nw, Zn, wcheb, q, z_te, delta, taper, delta0, d2w, uw):
+    """Velocities u + i v of the first nw free-sheet elements: the free stream, the bound
+    sheet on the membrane Zn (`sheet_velocity_at`) and the free sheet itself (blob
+    Birkhoff-Rott, `wake.wake_self_velocity`), with the blob radii at the trailing edge z_te
+    (`wake.blob_radii`, written to d2w)."""
+    blob_radii(zw, nw, z_te, delta, taper, delta0, d2w)
+    vb = np.empty(nw, dtype=np.complex128)
+    vw = np.empty(nw, dtype=np.complex128)
+    sheet_velocity_at(zw[:nw], Zn, wcheb, q, d2w, vb)
+    wake_self_velocity(zw, gw, nw, d2w, vw)
+    for k in range(nw):
+        uw[k] = np.conj(1.0 + vb[k] + vw[k])

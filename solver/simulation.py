@@ -20,12 +20,12 @@ import numpy as np
 
 from . import chebyshev as ch
 from ._jit import jit
-from .bound_sheet import sheet_velocity_at
+from .bound_sheet import free_sheet_velocities
 from .forces import forces
 from .membrane import (FreeSheet, History, evaluate, fold_record, make_work, membrane_phys, newton,
                        operators, rest_history)
-from .wake import (absorbed_elements, absorbed_history_offset, blob_radii, coarsen,
-                   nearest_beside, wake_self_velocity, wake_velocity_at)
+from .wake import (absorbed_elements, absorbed_history_offset, advect, blob_radii, coarsen,
+                   nearest_beside, wake_velocity_at)
 
 #: The tack's starting vortex sits this far downstream (in half-chords).
 STARTING_VORTEX_DISTANCE = 1.0e4
@@ -133,6 +133,19 @@ def milne_difference(P, Zc, Ztc, du, a0, h, Zpred, Vpred, atol, rtol):
         sz = atol + rtol * abs(Zc[i] - di)
         e = max(e, abs(pz) / sz, h * abs(pv) / sz)
     return e
+
+
+@jit
+def extrapolate(Z1, V1, V2, h, h_prev, Zp, Vp):
+    """Zp = Z1 + h V1 + h^2/2 (V1 - V2)/h_prev and Vp = V1 + h (V1 - V2)/h_prev: zeta and
+    d_t zeta extrapolated by a step h (V = d_t zeta at the last two steps, h_prev apart)."""
+    s = 0.5 * h * h
+    w = h / h_prev
+    inv = 1.0 / h_prev      # as numpy divides a complex by a real: times the reciprocal
+    for i in range(Z1.size):
+        dV = V1[i] - V2[i]
+        Zp[i] = Z1[i] + h * V1[i] + s * (dV * inv)
+        Vp[i] = V1[i] + w * dV
 
 
 def bdf2_coefficients(h, h_prev):
@@ -304,10 +317,6 @@ class Simulation:
             return complex(self._grid[2][k])
         return complex(self.kin.te_position(t))
 
-    def _radii(self, zte):
-        n = self.num
-        blob_radii(self.zw, self.nw, zte, n.delta, n.taper, self.r0w, self.d2w)
-
     def _delta0(self, h):
         """Blob radius floor of the element shed by a step h.
 
@@ -336,16 +345,11 @@ class Simulation:
 
     def _velocities_of_wake(self):
         """Physical velocities u + i v of the free-sheet elements at the current time."""
-        nw = self.nw
-        if nw == 0:
+        if self.nw == 0:
             return
-        zs = self.zw[:nw]
-        vb = np.empty(nw, dtype=np.complex128)
-        vw = np.empty(nw, dtype=np.complex128)
-        self._radii(self.Z1[-1])
-        sheet_velocity_at(zs, self.Z1, self.ops.wcheb, self.q, self.d2w, vb)
-        wake_self_velocity(self.zw, self.gw, nw, self.d2w, vw)
-        self.uw[:nw] = np.conj(1.0 + vb + vw)
+        n = self.num
+        free_sheet_velocities(self.zw, self.gw, self.nw, self.Z1, self.ops.wcheb, self.q,
+                              self.Z1[-1], n.delta, n.taper, self.r0w, self.d2w, self.uw)
 
     @property
     def gamma_bound(self):
@@ -360,9 +364,10 @@ class Simulation:
         and the predictor of `_local_error` (first order on the first step)."""
         if self.h_prev is None:
             return self.Z1 + h * self.V1, self.V1
-        dV = self.V1 - self.V2
-        return (self.Z1 + h * self.V1 + 0.5 * h * h * (dV / self.h_prev),
-                self.V1 + (h / self.h_prev) * dV)
+        Zp = np.empty(self.m, dtype=np.complex128)
+        Vp = np.empty(self.m, dtype=np.complex128)
+        extrapolate(self.Z1, self.V1, self.V2, h, self.h_prev, Zp, Vp)
+        return Zp, Vp
 
     def _local_error(self, h, a0, Zpred, Vpred):
         """Scaled estimate of the step's local error (1 = at tolerance), by Milne's device.
@@ -398,10 +403,10 @@ class Simulation:
         work = self.work
         zw, d2w = self._zw_try, self._d2w_try
         c1, c2 = ab2_weights(h, self.h_prev)
-        zw[:nw] = self.zw[:nw] + h * (c1 * self.uw[:nw] - c2 * self.uw_prev[:nw])
         t1 = self.t + h
         zte = self._te(t1)
-        blob_radii(zw, nw, zte, n.delta, n.taper, self.r0w, d2w)
+        advect(self.zw, self.uw, self.uw_prev, nw, h, c1, c2, zte, n.delta, n.taper, self.r0w,
+               zw, d2w)
         a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
         Zpred, Vpred = self._predict(h)
         Zm = self._membrane_guess(t1, Zpred, zte)

@@ -34,6 +34,16 @@ def blob_radii(zw, nw, z_te, delta, taper, delta0, d2):
 
 
 @jit
+def advect(zw, uw, uw_prev, nw, h, c1, c2, z_te, delta, taper, delta0, zw_out, d2_out):
+    """zw_out = zw + h (c1 uw - c2 uw_prev) for the first nw elements (variable-step
+    Adams-Bashforth 2 on their velocities uw = u + i v), and their squared blob radii at the
+    new positions (`blob_radii`, trailing edge at z_te) in d2_out."""
+    for k in range(nw):
+        zw_out[k] = zw[k] + h * (c1 * uw[k] - c2 * uw_prev[k])
+    blob_radii(zw_out, nw, z_te, delta, taper, delta0, d2_out)
+
+
+@jit
 def blob_sum(z, zs, g, ns, d2_source, d2_target, out):
     """out[i] = sum_k g_k conj(z_i - zs_k) / (2 pi i (|z_i - zs_k|^2 + d2_source[k] + d2_target[i])).
 
