@@ -17,6 +17,8 @@ rule figure:
         pdf=f"{RES}/figures/{{fig}}.pdf",
     log:
         f"{LOGS}/figures/{{fig}}.log",
+    benchmark:
+        f"{BENCH}/figures/{{fig}}.tsv"
     wildcard_constraints:
         fig="fig[0-9][0-9]",
     params:
@@ -37,6 +39,8 @@ rule movie:
         report(f"{RES}/movies/{{movie}}.mp4", category="Movies", caption="../report/movie.rst"),
     log:
         f"{LOGS}/movies/{{movie}}.log",
+    benchmark:
+        f"{BENCH}/movies/{{movie}}.tsv"
     wildcard_constraints:
         movie="[A-Za-z0-9_]+",
     conda:
@@ -54,6 +58,8 @@ rule paper_check:
         report(PAPER_CHECK, category="Tables", caption="../report/paper_check.rst"),
     log:
         f"{LOGS}/paper_check.log",
+    benchmark:
+        f"{BENCH}/paper_check.tsv"
     params:
         tables=TABLES,
     conda:

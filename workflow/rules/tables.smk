@@ -18,6 +18,8 @@ rule runs_table:
         parquet=TYPED_TABLES["runs"],
     log:
         f"{LOGS}/tables/runs.log",
+    benchmark:
+        f"{BENCH}/tables/runs.tsv"
     params:
         sets=set_memberships([tack_path(s) for s in SET_RUNS]),
     conda:
@@ -34,6 +36,8 @@ rule steady_table:
         parquet=TYPED_TABLES["steady"],
     log:
         f"{LOGS}/tables/steady.log",
+    benchmark:
+        f"{BENCH}/tables/steady.tsv"
     params:
         sets=set_memberships([steady_path(s) for s in STEADY_RUNS]),
     conda:
@@ -53,6 +57,8 @@ rule make_table1:
         tex=TABLE1_TEX,
     log:
         f"{LOGS}/tables/table1.log",
+    benchmark:
+        f"{BENCH}/tables/table1.tsv"
     conda:
         "../envs/sail.yaml"
     script:
@@ -79,6 +85,8 @@ rule sweep_dataset:
         SWEEP_NC,
     log:
         f"{LOGS}/tables/sweep.log",
+    benchmark:
+        f"{BENCH}/tables/sweep.tsv"
     conda:
         "../envs/sail.yaml"
     script:
