@@ -1,15 +1,29 @@
-"""Benchmark: wall time of a whole Snakemake target, and the per-job cost of its runs.
+"""Benchmark: wall time of a whole Snakemake target, and the cost of its jobs by kind.
 
     python benchmarks/pipeline.py [--configfile config/quick.yaml] [-j 2] [--target all]
-                                  [--no-run] [--write-docs]
+                                  [--results-dir DIR] [--no-run] [--write-docs]
 
 Runs `python3 -m snakemake -j J TARGET [--configfile ...]` (skipped with --no-run), then
-sums the `benchmark:` files of the steady and tack jobs under the preset's results_dir: one
-per run, or one per bundle of tack runs (`tack/bundles/<name>_<n>runs.tsv`, config `bundle`).
+sums the `benchmark:` files under the preset's results_dir (or --results-dir) by kind of job:
+steady and tack runs (one file per run, or one per bundle of tack runs,
+`tack/bundles/<name>_<n>runs.tsv`, config `bundle`), flip-map boundary points (kind
+`flipmap`, one run each), figures, movies, tables (the table and export rules) and the paper
+check. A kind without benchmark files (not built, or built before its rule had a
+`benchmark:` directive) says so. Two more rows:
+- Snakemake and idle cores: the build's wall time times J, less the summed walls of its
+  jobs: Snakemake's own work (DAG, scheduling, job start-up outside the job's benchmark) and
+  cores left idle (a short DAG's tail, jobs waiting on others). The wall is the measured one,
+  or with --no-run the span of the benchmark files (earliest start, the file's time less its
+  wall, to latest end: meaningful for a build made in one go).
+- numba compilation: what the build's first jobs pay. A single-run steady or tack job spends
+  its wall outside the time loop (imports, loading or compiling kernels, reading and writing
+  files) less the run file's `wall_time`; the estimate is, summed over the jobs that started
+  before the build's first job ended (the ones that find the cache as the build found it),
+  their time outside the loop less the median of their kind's. It is inside those jobs'
+  walls, and near zero when the cache was warm.
 Prints the machine and a markdown table; --write-docs puts it in docs/performance.md as the
-block `pipeline_<preset>` (`pipeline_<preset>_<target>` for another target). Boundary points
-of a flip map are counted as jobs of kind `flipmap`. Time it from an empty results_dir to
-measure a full build.
+block `pipeline_<preset>` (`pipeline_<preset>_<target>` for another target). Time it from an
+empty results_dir to measure a full build.
 """
 import argparse
 import csv
@@ -17,13 +31,33 @@ import re
 import subprocess
 import sys
 import time
+from collections import namedtuple
 from pathlib import Path
 
+import h5py
+import numpy as np
 import yaml
 
 from _machine import machine, print_machine, write_block
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: Kind of job -> its benchmark files below results_dir/benchmarks (workflow/rules/*.smk).
+KINDS = {
+    "tack": "runs/*/tack/**/*.tsv",
+    "steady": "runs/*/steady/**/*.tsv",
+    "flipmap": "flipmap/*/*.tsv",
+    "figures": "figures/*.tsv",
+    "movies": "movies/*.tsv",
+    "tables": "tables/*.tsv",
+    "paper check": "paper_check.tsv",
+}
+#: Kinds whose jobs compute runs (the others only read them).
+RUN_KINDS = ("tack", "steady", "flipmap")
+
+Job = namedtuple("Job", "kind runs wall cpu rss end path")
+Job.__doc__ = """One benchmark file: kind, runs it computed, wall s, CPU s, max RSS MB, the
+file's modification time (the job's end, epoch s) and its path."""
 
 
 def results_dir(configfile):
@@ -44,50 +78,128 @@ def _num(x):
 BUNDLE_RUNS = re.compile(r"_(\d+)runs\.tsv$")
 
 
-def job_rows(res, kind):
-    """(runs, wall s, cpu s, max RSS MB) of every job of `kind` ('steady', 'tack', or
-    'flipmap': one boundary point, counted as one run)."""
-    rows = []
-    files = ((res / "benchmarks" / "flipmap").glob("*/*.tsv") if kind == "flipmap" else
-             (res / "benchmarks" / "runs").glob(f"*/{kind}/**/*.tsv"))
-    for f in sorted(files):
+def jobs_of(res, kind):
+    """The `Job`s of `kind` (a key of KINDS) under results_dir `res`."""
+    jobs = []
+    for f in sorted((res / "benchmarks").glob(KINDS[kind])):
         bundle = BUNDLE_RUNS.search(f.name) if f.parent.name == "bundles" else None
+        runs = int(bundle.group(1)) if bundle else (1 if kind in RUN_KINDS else 0)
         with open(f, newline="") as fh:
             for r in csv.DictReader(fh, delimiter="\t"):
-                rows.append((int(bundle.group(1)) if bundle else 1, _num(r["s"]),
-                             _num(r["cpu_time"]), _num(r["max_rss"])))
-    return rows
+                jobs.append(Job(kind, runs, _num(r["s"]), _num(r["cpu_time"]),
+                                _num(r["max_rss"]), f.stat().st_mtime, f))
+    return jobs
+
+
+def outside_loop(res, job):
+    """Wall of a single-run steady or tack job outside its time loop (the benchmark wall
+    less the run file's last `wall_time`), or None for other jobs and unreadable files."""
+    if job.kind not in ("steady", "tack") or job.path.parent.name == "bundles":
+        return None
+    rel = job.path.relative_to(res / "benchmarks" / "runs")
+    run = res / "runs" / rel.with_suffix("")       # <run>.h5.tsv -> <run>.h5
+    try:
+        with h5py.File(run, "r") as f:
+            return job.wall - float(f["wall_time"][-1])
+    except (OSError, KeyError):
+        return None
+
+
+def compilation(res, jobs):
+    """(estimated compilation s, number of jobs it comes from): see the module docstring."""
+    first_end = min(j.end for j in jobs)
+    cold = [j for j in jobs if j.end - j.wall < first_end]
+    total, n = 0.0, 0
+    for kind in ("steady", "tack"):
+        out = {j.path: outside_loop(res, j) for j in jobs if j.kind == kind}
+        out = {k: v for k, v in out.items() if v is not None}
+        if not out:
+            continue
+        median = float(np.median(list(out.values())))
+        for j in cold:
+            if j.path in out:
+                total += out[j.path] - median
+                n += 1
+    return total, n
+
+
+def table(res, jobs_n, target, wall=None, since=None):
+    """Markdown rows by kind, then Snakemake and idle cores and numba compilation. `wall`:
+    the measured wall of the build (else the span of its benchmark files); `since`: the
+    build's start (epoch s), so that jobs of earlier builds are left out of the last two."""
+    by_kind = {kind: jobs_of(res, kind) for kind in KINDS}
+    every = [j for js in by_kind.values() for j in js if since is None or j.end >= since]
+    if wall is None and every:
+        wall = max(j.end for j in every) - min(j.end - j.wall for j in every)
+    core_s = wall * jobs_n if wall else float("nan")
+    lines = ["| kind | runs | jobs | sum of wall | share of core time | sum of CPU | CPU per run "
+             "| max CPU of a job | peak RSS |", "|---|---|---|---|---|---|---|---|---|"]
+    for kind, jobs in by_kind.items():
+        if not jobs:
+            if kind != "flipmap" or target == "flipmap":
+                lines.append(f"| {kind} | - | 0 | no benchmark files | | | | | |")
+            continue
+        runs = sum(j.runs for j in jobs)
+        wall_s, cpu = sum(j.wall for j in jobs), sum(j.cpu for j in jobs)
+        lines.append(f"| {kind} | {runs if kind in RUN_KINDS else '-'} | {len(jobs)} | "
+                     f"{wall_s:.0f} s | {100 * wall_s / core_s:.1f} % | {cpu:.0f} s | "
+                     f"{f'{cpu / runs:.1f} s' if runs else '-'} | "
+                     f"{max(j.cpu for j in jobs):.0f} s | {max(j.rss for j in jobs):.0f} MB |")
+    if every:
+        idle = core_s - sum(j.wall for j in every)
+        lines.append(f"| Snakemake and idle cores | - | - | {idle:.0f} s | "
+                     f"{100 * idle / core_s:.1f} % | | | | |")
+        comp, n = compilation(res, every)
+        lines.append(f"| numba compilation (estimate, in the first {n} jobs' walls) | - | - | "
+                     f"{comp:.0f} s | {100 * comp / core_s:.1f} % | | | | |" if n else
+                     "| numba compilation | - | - | not measurable: no single-run steady or "
+                     "tack job among the first jobs | | | | | |")
+    return lines, wall
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--configfile", default=None, help="preset (default: the paper preset)")
-    p.add_argument("-j", "--jobs", type=int, default=2)
-    p.add_argument("--target", default="all")
+    p.add_argument("-j", "--jobs", type=int, default=2,
+                   help="Snakemake's -j, also the cores the idle time is counted on (default 2)")
+    p.add_argument("--target", default="all", help="Snakemake target to build (default all)")
+    p.add_argument("--results-dir", default=None,
+                   help="results_dir to build and summarise (default: the preset's)")
     p.add_argument("--no-run", action="store_true", help="only summarise existing benchmark files")
-    p.add_argument("--write-docs", action="store_true")
+    p.add_argument("--write-docs", action="store_true",
+                   help="write the table into docs/performance.md (block pipeline_<preset>)")
     args = p.parse_args()
     print_machine()
     preset = Path(args.configfile).stem if args.configfile else "paper"
+    res = Path(args.results_dir).resolve() if args.results_dir else results_dir(args.configfile)
     cmd = [sys.executable, "-m", "snakemake", "-j", str(args.jobs), args.target]
     if args.configfile:
         cmd += ["--configfile", args.configfile]
-    lines = [f"`python benchmarks/pipeline.py{' --configfile ' + args.configfile if args.configfile else ''}"
-             f" -j {args.jobs} --target {args.target}` on {machine()}:", ""]
+    if args.results_dir:
+        cmd += ["--config", f"results_dir={res}"]
+    flags = "".join(f" {flag} {value}" for flag, value in (
+        ("--configfile", args.configfile), ("-j", args.jobs), ("--target", args.target),
+        ("--results-dir", args.results_dir)) if value is not None)
+    lines = [f"`python benchmarks/pipeline.py{flags}{' --no-run' if args.no_run else ''}` "
+             f"on {machine()}:", ""]
+    wall = since = None
     if not args.no_run:
+        since = time.time()
         t0 = time.perf_counter()
         subprocess.run(cmd, cwd=ROOT, check=True)
         wall = time.perf_counter() - t0
-        lines += [f"Wall time of `{' '.join(['snakemake'] + cmd[3:])}`: {wall:.0f} s.", ""]
-    lines += ["| kind | runs | jobs | sum of wall | sum of CPU | CPU per run | max CPU of a job "
-              "| peak RSS |", "|---|---|---|---|---|---|---|---|"]
-    for kind in ("tack", "steady", "flipmap"):
-        rows = job_rows(results_dir(args.configfile), kind)
-        if rows:
-            runs, wall_s, cpu, rss = zip(*rows)
-            lines.append(f"| {kind} | {sum(runs)} | {len(rows)} | {sum(wall_s):.0f} s | "
-                         f"{sum(cpu):.0f} s | {sum(cpu) / sum(runs):.1f} s | {max(cpu):.0f} s | "
-                         f"{max(rss):.0f} MB |")
+    rows, wall = table(res, args.jobs, args.target, wall, since)
+    if since is not None:
+        lines += [f"Wall time of `{' '.join(['snakemake'] + cmd[3:])}`: {wall:.0f} s; core "
+                  f"time {wall * args.jobs:.0f} s on {args.jobs} cores.", ""]
+    elif wall:
+        lines += [f"Span of the benchmark files (first start to last end): {wall:.0f} s; core "
+                  f"time {wall * args.jobs:.0f} s on {args.jobs} cores (-j).", ""]
+    lines += rows
+    lines += ["", "Snakemake and idle cores: the wall times the cores less the summed job walls "
+              "(jobs without benchmark files count as idle). numba compilation: the first "
+              "jobs' time outside the time loop less the median of their kind's (part of "
+              "their walls above; near zero with a warm cache)."]
     print("\n".join(lines))
     if args.write_docs:
         name = f"pipeline_{preset}" + ("" if args.target == "all" else f"_{args.target}")
