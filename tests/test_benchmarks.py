@@ -1,0 +1,80 @@
+"""The profile tables of benchmarks/step_profile.py and benchmarks/pipeline.py are built from
+their measurements as documented (the scripts' logic, never a timing)."""
+import importlib.util
+import os
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _benchmark(name):
+    sys.path.insert(0, str(ROOT / "benchmarks"))   # the scripts import _machine
+    spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_step_profile_rows_of_a_short_run():
+    sp = _benchmark("step_profile")
+    run = sp.profile_run(sp.RUNS["calm"], 2.0)
+    rows = sp.parts(run)
+    assert [r[0] for r in rows] == [label for label, _ in sp.PARTS]
+    assert all(np.isfinite(r[1]) and np.isfinite(r[2]) for r in rows)
+    newton, resid, jac, call, rest = (r[1] for r in rows[:5])
+    assert newton > 0 and resid > 0 and jac > 0 and call > 0
+    assert resid + jac + call + rest == pytest.approx(newton)
+    assert resid == pytest.approx(run["attrs"]["n_residuals"] * run["t_eval"])
+    # scaled: the kernels keep their times, the Python rows fill the uninstrumented wall
+    compiled = [r for r, (label, kernel) in zip(rows, sp.PARTS) if kernel and label[0] != "-"]
+    python = [r for r, (_, kernel) in zip(rows[:-1], sp.PARTS) if not kernel]
+    kernels, python = sum(r[2] for r in compiled), sum(r[2] for r in python)
+    assert python == pytest.approx(max(run["wall_tack"] - kernels, 0.0))
+    assert rows[-1][2] == run["wall_write"]
+    text = sp.table({"calm": run}, 2.0)
+    body = [line for line in text.splitlines() if line.startswith("| ")]
+    assert len(body) == 1 + len(sp.PARTS) + 1          # header, parts, whole run
+    assert all(line.count("|") == 4 for line in body)
+    assert f"{run['attrs']['n_steps']} steps" in text
+
+
+def _bench_file(path, wall, end):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\t"
+                    f"cpu_time\n{wall}\t0:00:00\t200\t500\t100\t150\t0\t1\t50\t{0.8 * wall}\n")
+    os.utime(path, (end, end))
+
+
+def test_pipeline_table_by_kind_with_overhead_and_compilation(tmp_path):
+    pl = _benchmark("pipeline")
+    res, t = tmp_path / "results", 1.0e9
+    steady = res / "benchmarks" / "runs" / "TAG" / "steady"
+    # two steady jobs start together with a cold cache (20 s outside the loop each), two
+    # later ones pay 1 s; a bundle of 3 tacks; one figure; no movie, table or paper check
+    for i, (start, wall, loop) in enumerate([(0, 25, 5), (0, 26, 6), (26, 6, 5), (32, 5, 4)]):
+        _bench_file(steady / f"s{i}.h5.tsv", wall, t + start + wall)
+        (res / "runs" / "TAG" / "steady").mkdir(parents=True, exist_ok=True)
+        with h5py.File(res / "runs" / "TAG" / "steady" / f"s{i}.h5", "w") as f:
+            f["wall_time"] = np.linspace(0, loop, 5)
+    _bench_file(res / "benchmarks" / "runs" / "TAG" / "tack" / "bundles" / "b_3runs.tsv", 30,
+                t + 70)
+    _bench_file(res / "benchmarks" / "figures" / "fig01.tsv", 4, t + 80)
+    rows, wall = pl.table(res, 2, "all")
+    by = {r.split(" | ")[0][2:]: r for r in rows[2:]}
+    assert wall == pytest.approx(80)
+    assert by["tack"].startswith("| tack | 3 | 1 | 30 s |")
+    assert by["steady"].startswith("| steady | 4 | 4 | 62 s |")
+    assert by["figures"].startswith("| figures | - | 1 | 4 s |")
+    for kind in ("movies", "tables", "paper check"):
+        assert "no benchmark files" in by[kind]
+    assert "flipmap" not in by
+    assert by["Snakemake and idle cores"].startswith(f"| Snakemake and idle cores | - | - | "
+                                                     f"{2 * 80 - 96} s |")
+    # outside the loop: 20, 20, 1, 1 s (median 10.5): the first two jobs pay 19 s over it
+    comp = [r for r in rows if r.startswith("| numba compilation")]
+    assert len(comp) == 1 and "(estimate, in the first 2 jobs' walls) | - | - | 19 s |" in comp[0]
