@@ -19,8 +19,8 @@ check. A kind without benchmark files (not built, or built before its rule had a
   its wall outside the time loop (imports, loading or compiling kernels, reading and writing
   files) less the run file's `wall_time`; the estimate is, summed over the jobs that started
   before the build's first job ended (the ones that find the cache as the build found it),
-  their time outside the loop less the median of their kind's. It is inside those jobs'
-  walls, and near zero when the cache was warm.
+  their time outside the loop less the median of the later jobs of their kind. It is inside
+  those jobs' walls, and near zero when the cache was warm.
 Prints the machine and a markdown table; --write-docs puts it in docs/performance.md as the
 block `pipeline_<preset>` (`pipeline_<preset>_<target>` for another target). Time it from an
 empty results_dir to measure a full build.
@@ -113,9 +113,10 @@ def compilation(res, jobs):
     for kind in ("steady", "tack"):
         out = {j.path: outside_loop(res, j) for j in jobs if j.kind == kind}
         out = {k: v for k, v in out.items() if v is not None}
-        if not out:
+        later = [v for k, v in out.items() if k not in {j.path for j in cold}]
+        if not later:
             continue
-        median = float(np.median(list(out.values())))
+        median = float(np.median(later))
         for j in cold:
             if j.path in out:
                 total += out[j.path] - median
@@ -153,7 +154,7 @@ def table(res, jobs_n, target, wall=None, since=None):
         lines.append(f"| numba compilation (estimate, in the first {n} jobs' walls) | - | - | "
                      f"{comp:.0f} s | {100 * comp / core_s:.1f} % | | | | |" if n else
                      "| numba compilation | - | - | not measurable: no single-run steady or "
-                     "tack job among the first jobs | | | | | |")
+                     "tack job among the first jobs and the later ones | | | | | |")
     return lines, wall
 
 
@@ -198,8 +199,8 @@ def main():
     lines += rows
     lines += ["", "Snakemake and idle cores: the wall times the cores less the summed job walls "
               "(jobs without benchmark files count as idle). numba compilation: the first "
-              "jobs' time outside the time loop less the median of their kind's (part of "
-              "their walls above; near zero with a warm cache)."]
+              "jobs' time outside the time loop less the median of the later jobs of their "
+              "kind (part of their walls above; near zero with a warm cache)."]
     print("\n".join(lines))
     if args.write_docs:
         name = f"pipeline_{preset}" + ("" if args.target == "all" else f"_{args.target}")

@@ -75,6 +75,6 @@ def test_pipeline_table_by_kind_with_overhead_and_compilation(tmp_path):
     assert "flipmap" not in by
     assert by["Snakemake and idle cores"].startswith(f"| Snakemake and idle cores | - | - | "
                                                      f"{2 * 80 - 96} s |")
-    # outside the loop: 20, 20, 1, 1 s (median 10.5): the first two jobs pay 19 s over it
+    # outside the loop: 20, 20 s for the first two jobs, 1 s for the later ones
     comp = [r for r in rows if r.startswith("| numba compilation")]
-    assert len(comp) == 1 and "(estimate, in the first 2 jobs' walls) | - | - | 19 s |" in comp[0]
+    assert len(comp) == 1 and "(estimate, in the first 2 jobs' walls) | - | - | 38 s |" in comp[0]
