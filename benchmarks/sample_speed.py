@@ -3,10 +3,11 @@
 Sample: the 18 (R3, T0, A) cells of Table I at R1 = 1, tack_time = 10, xi = 0, and the 6 runs
 R1 = 100, tack_time = 80, xi = 0.2, T0 = 0.1, A in {5, 10, 20}, R3 in {10, 100}. Every tack runs
 to t_f = 500 on one core, from the same steady shape, once with the default numerics and once
-with fixed steps (dt = 0.01, point shedding). Prints one row per run, then the median and mean
+with fixed steps (dt = 0.01, point shedding), and optionally (`--modes bending`) adaptive with
+the presets' bending rigidity R2 = 1e-4 from a steady shape with the same R2. Prints one row per run, then the median and mean
 wall time of each mode; with --write, puts the table into docs/performance.md.
 
-    python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed] [--write]
+    python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed bending] [--write]
 """
 import argparse
 import os
@@ -20,11 +21,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
 
 from solver.api import simulate_steady, simulate_tack  # noqa: E402
-from solver.diagnostics import classify_flip, y_dist  # noqa: E402
+from solver.diagnostics import summarize  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
 
 MODES = {"adaptive (default)": Numerics(),
-         "fixed dt = 0.01, point": Numerics(fixed_step=True, dt=0.01, shedding="point")}
+         "fixed dt = 0.01, point": Numerics(fixed_step=True, dt=0.01, shedding="point"),
+         "bending R2 = 1e-4 (adaptive)": Numerics(R2=1e-4)}
 
 
 def sample():
@@ -38,8 +40,9 @@ def sample():
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tf", type=float, default=500.0, help="final time of each tack (default 500)")
-    ap.add_argument("--modes", nargs="+", choices=("adaptive", "fixed"),
-                    default=["adaptive", "fixed"], help="which modes to run (default both)")
+    ap.add_argument("--modes", nargs="+", choices=("adaptive", "fixed", "bending"),
+                    default=["adaptive", "fixed"],
+                    help="which modes to run (default: adaptive fixed)")
     ap.add_argument("--write", action="store_true", help="write the table into docs/performance.md")
     args = ap.parse_args()
     modes = {m: num for m, num in MODES.items() if m.split()[0] in args.modes}
@@ -51,21 +54,19 @@ def main():
     print(lines[0], flush=True)
     steadies, walls = {}, {m: [] for m in modes}
     for p in sample():
-        key = (p["R3"], p["T0"], p["A"])
-        if key not in steadies:
-            steadies[key] = simulate_steady(*key, progress=False)
         cells = []
         for mode, num in modes.items():
+            key = (p["R3"], p["T0"], p["A"], num.R2)    # a steady shape of the same membrane
+            if key not in steadies:
+                steadies[key] = simulate_steady(*key[:3], numerics=Numerics(R2=num.R2),
+                                                progress=False)
             t0 = time.perf_counter()
             r = simulate_tack(steadies[key], R1=p["R1"], tack_time=p["tack_time"], xi=p["xi"],
                               tf=args.tf, numerics=num, progress=False)
             wall = time.perf_counter() - t0
             walls[mode].append(wall)
-            S = r.series
-            ok = r.attrs["status"] == "completed"
-            cls = classify_flip(S["t"], S["x"], S["y"]) if ok else "failed"
-            yd = y_dist(S["t"], S["x"], S["y"]) if ok else np.nan
-            cells.append(f"{wall:.2f}, {r.attrs['n_steps']}, {cls}, {yd:.4f}")
+            s = summarize(r)
+            cells.append(f"{wall:.2f}, {r.attrs['n_steps']}, {s['flip']}, {s['y_dist']:.4f}")
         row = (f"| {p['R1']:g} | {p['R3']:g} | {p['T0']:g} | {p['A']:g} | {p['tack_time']:g} "
                f"| {p['xi']:g} | " + " | ".join(cells) + " |")
         lines.append(row)
