@@ -328,7 +328,10 @@ def main():
                         f"{n}: " + " ".join(f"{k}={v:g}" for k, v in p.items())
                         for n, p in RUNS.items()) + ")")
     ap.add_argument("--write-docs", action="store_true",
-                    help="write the table into docs/performance.md (block step_profile)")
+                    help="write the table into docs/performance.md (block BLOCK)")
+    ap.add_argument("--block", default="step_profile",
+                    help="name of the docs/performance.md block --write-docs fills "
+                         "(default step_profile)")
     args = ap.parse_args()
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     print(f"# machine: {machine()}", flush=True)
@@ -342,7 +345,7 @@ def main():
     text = table(runs, args.tf)
     print(text)
     if args.write_docs:
-        write_block(ROOT / "docs" / "performance.md", "step_profile", text)
+        write_block(ROOT / "docs" / "performance.md", args.block, text)
 
 
 if __name__ == "__main__":

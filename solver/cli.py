@@ -149,7 +149,7 @@ def _add_numerics(p):
     g.add_argument("--R2", type=_ranged("--R2", "R2"), default=DEFAULTS.R2,
                    help="bending rigidity that regularises a slack membrane: internal force "
                         "T shat - d_s(R2 kappa) nhat, hinged ends (docs/method.md; 0: none, the "
-                        f"paper's membrane; default {DEFAULTS.R2:g})")
+                        f"paper's membrane; default {DEFAULTS.R2:g}; the pipeline's presets use 1e-4)")
     g.add_argument("--absorb", type=_ranged("--absorb", "absorb"), default=DEFAULTS.absorb,
                    help="a free-sheet element closer to the membrane than this many lengths of "
                         "the nearest panel joins the bound sheet, its circulation kept "
