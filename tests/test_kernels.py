@@ -1,5 +1,6 @@
 """numba kernels against brute-force numpy references on small inputs."""
 import numpy as np
+import pytest
 
 from solver import chebyshev as ch
 from solver.bound_sheet import remainder_matrix, sheet_velocity_at
@@ -162,3 +163,69 @@ def test_absorbed_history_offset_is_the_image_step():
     ref = 0.7 * (np.arctan((arc - 1.1) / 1e-3) + np.arctan(1.1 / 1e-3)) / np.pi
     assert np.allclose(out, ref, atol=1e-12)
     assert abs(out[a < 0.0].max()) < 0.7 * 0.01 and abs(out[a > 0.2].min() - 0.7) < 0.7 * 0.01
+
+
+# --- the step's small kernels: the same numbers as the numpy expressions they replace ------
+# (bitwise, so that a run's file does not depend on which of the two computed it)
+
+def _c(rng, n):
+    return rng.normal(size=n) + 1j * rng.normal(size=n)
+
+
+def test_extrapolate_is_the_numpy_predictor_bitwise(rng):
+    from solver.simulation import extrapolate
+    m = 49
+    for _ in range(20):
+        Z1, V1, V2 = _c(rng, m), _c(rng, m), _c(rng, m)
+        h, h_prev = rng.uniform(1e-4, 0.1, size=2)
+        Zp, Vp = np.empty(m, dtype=complex), np.empty(m, dtype=complex)
+        extrapolate(Z1, V1, V2, h, h_prev, Zp, Vp)
+        dV = V1 - V2
+        assert np.array_equal(Zp, Z1 + h * V1 + 0.5 * h * h * (dV / h_prev))
+        assert np.array_equal(Vp, V1 + (h / h_prev) * dV)
+
+
+def test_advect_is_ab2_with_blob_radii_bitwise(rng):
+    from solver.wake import advect, blob_radii
+    nw, h, c1, c2, zte = 150, 0.073, 1.3, 0.3, 1.0 + 0.1j
+    zw, uw, up = _c(rng, nw + 5), _c(rng, nw + 5), _c(rng, nw + 5)
+    r0 = rng.uniform(1e-4, 1e-2, size=nw + 5)
+    out, d2 = np.full(nw + 5, 7.0 + 0j), np.full(nw + 5, 7.0)
+    advect(zw, uw, up, nw, h, c1, c2, zte, 0.2, 2.0, r0, out, d2)
+    ref = zw[:nw] + h * (c1 * uw[:nw] - c2 * up[:nw])
+    d2ref = np.empty(nw)
+    blob_radii(ref, nw, zte, 0.2, 2.0, r0, d2ref)
+    assert np.array_equal(out[:nw], ref) and np.array_equal(d2[:nw], d2ref)
+    assert np.all(out[nw:] == 7.0) and np.all(d2[nw:] == 7.0)     # only the live elements
+
+
+def test_free_sheet_velocities_are_stream_sheet_and_birkhoff_rott_bitwise(rng):
+    from solver.bound_sheet import free_sheet_velocities
+    from solver.wake import blob_radii
+    m, nw, zte = 49, 120, 1.0 - 0.05j
+    zw, gw, r0 = _c(rng, nw), rng.normal(size=nw), rng.uniform(1e-4, 1e-2, size=nw)
+    Zn, q, w = _c(rng, m), rng.normal(size=m), rng.uniform(0.01, 0.1, size=m)
+    uw, d2 = np.empty(nw, dtype=complex), np.empty(nw)
+    free_sheet_velocities(zw, gw, nw, Zn, w, q, zte, 0.2, 2.0, r0, d2, uw)
+    d2ref = np.empty(nw)
+    blob_radii(zw, nw, zte, 0.2, 2.0, r0, d2ref)
+    vb, vw = np.empty(nw, dtype=complex), np.empty(nw, dtype=complex)
+    sheet_velocity_at(zw, Zn, w, q, d2ref, vb)
+    wake_self_velocity(zw, gw, nw, d2ref, vw)
+    assert np.array_equal(d2, d2ref)
+    assert np.array_equal(uw, np.conj(1.0 + vb + vw))
+
+
+def test_milne_difference_is_the_projected_scaled_max(rng):
+    from solver.simulation import milne_difference
+    m, ni, a0, h, atol, rtol = 49, 47, 31.0, 0.05, 3e-6, 3e-5
+    P = ch.lowpass_matrix(m, (m + 1) // 2)
+    Zc, Ztc = _c(rng, m), _c(rng, m)
+    du = 1e-3 * rng.normal(size=2 * ni)
+    Zp, Vp = Zc + 1e-3 * _c(rng, m), Ztc + 1e-3 * _c(rng, m)
+    dZ = np.zeros(m, dtype=complex)
+    dZ[1:-1] = du[:ni] + 1j * du[ni:]
+    Z, Zt = Zc - dZ, Ztc - a0 * dZ
+    sz = atol + rtol * np.abs(Z)
+    ref = max(np.max(np.abs(P @ (Z - Zp)) / sz), np.max(h * np.abs(P @ (Zt - Vp)) / sz))
+    assert milne_difference(P, Zc, Ztc, du, a0, h, Zp, Vp, atol, rtol) == pytest.approx(ref, rel=1e-13)

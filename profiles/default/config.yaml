@@ -6,3 +6,6 @@ cores: 2
 printshellcmds: true
 show-failed-logs: true
 rerun-incomplete: true
+# greedy job selection: the default ILP scheduler forks the CBC solver at every selection,
+# which took about a quarter of a core beside two run jobs (py-spy of a paper build)
+scheduler: greedy
