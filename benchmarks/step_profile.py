@@ -60,9 +60,9 @@ RUNS = {
 #: (file, function) of the profiled functions; a third entry restricts a function to the
 #: calls from the named callers (blob radii are also computed for a saved frame).
 NEWTON = ("membrane.py", "newton")
-BIOT_SAVART = [("wake.py", "wake_self_velocity")]
+BIOT_SAVART = [("wake.py", "wake_self_velocity"), ("bound_sheet.py", "free_sheet_velocities")]
 SHEET_WAKE = [("bound_sheet.py", "sheet_velocity_at"), ("wake.py", "wake_velocity_at")]
-UPKEEP = [("wake.py", "coarsen"), ("wake.py", "absorbed_elements"),
+UPKEEP = [("wake.py", "coarsen"), ("wake.py", "absorbed_elements"), ("wake.py", "advect"),
           ("wake.py", "absorbed_history_offset"),
           ("wake.py", "blob_radii", ("attempt", "_radii"))]
 LOCAL_ERROR = [("simulation.py", "_local_error")]
@@ -78,9 +78,9 @@ PARTS = (("quasi-Newton solve (`membrane.newton`)", True),
          ("- Jacobian builds", True),
          ("- the call from Python (unboxing its arguments)", True),
          ("- linear solves and updates (the rest)", True),
-         ("Birkhoff-Rott of the free sheet (`wake_self_velocity`)", True),
+         ("free-sheet velocities (`free_sheet_velocities`: Birkhoff-Rott, bound sheet and blob radii; before it, `wake_self_velocity`)", True),
          ("bound sheet on the wake, wake on the nodes (`sheet_velocity_at`, `wake_velocity_at`)", True),
-         ("free-sheet upkeep (coarsening, blob radii, absorption kernels)", True),
+         ("free-sheet upkeep (advection, coarsening, blob radii, absorption kernels)", True),
          ("local error (`Simulation._local_error`)", False),
          ("trailing-edge kinematics (`set_grid`, `te_position`)", False),
          ("saving frames (`save_frame`, `Simulation.frame`)", False),

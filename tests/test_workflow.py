@@ -212,18 +212,30 @@ def test_paper_bundles_hold_the_set_runs(tmp_path):
 
 
 @pytest.mark.slow
-def test_figure_only_runs_use_tack_run(tmp_path):
+def test_figure_only_runs_are_bundled_apart_from_the_sets(tmp_path):
     """Quick preset: its 4 set runs share one shape, one bundle; the figure runs outside the
-    sets are tack_run jobs."""
+    sets go to bundles of their own, one initial shape each (a lone run is a tack_run job),
+    and with bundle 1 every run is a tack_run job."""
     sets = {key(r) for grids in (QUICK["sweeps"], QUICK["overshoot"], QUICK["slack"])
             for g in grids for r in rs.tack_grid({k: v for k, v in g.items() if k != "name"})}
     files = dag_files("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
-    bundled = {key(parse_run(f)) for f, r in files if is_tack(r) and r != "tack_run"}
-    assert bundled == sets and len(sets) == 4
+    bundles = {}
+    for f, r in files:
+        if is_tack(r) and r != "tack_run":
+            bundles.setdefault(r, []).append(parse_run(f))
+    members = [{key(m) for m in ms} for ms in bundles.values()]
+    assert sets in members and len(sets) == 4
+    for ms, runs in zip(members, bundles.values()):
+        assert ms == sets or not ms & sets
+        assert len(runs) >= 2 and len({(m["R3"], m["T0"], m["A"]) for m in runs}) == 1
     alone = files_by_rule(files, "tack_run")
-    assert alone and not alone & sets
+    assert len(members) > 1 and not alone & sets
     counts = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
-    assert counts["tack_bundle"] == 1 and counts["tack_run"] == len(alone)
+    assert counts["tack_bundle"] == len(bundles) and counts["tack_run"] == len(alone)
+    counts1 = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path,
+                         config=BUNDLE1)
+    assert counts1.get("tack_bundle", 0) == 0
+    assert counts1["tack_run"] == len(alone) + sum(map(len, members))
 
 
 def job_resources(out):

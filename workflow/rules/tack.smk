@@ -1,14 +1,25 @@
 # Tacking runs. A run's path is a function of its parameters only, so members shared by several
 # sets are built once. The sweep, overshoot (figs. 14-15) and slack (fig. 16) runs go `bundle`
 # to a job (config/README.md): one rule per bundle, with the bundle's result files as explicit
-# outputs, which Snakemake prefers to tack_run's pattern. tack_run makes the rest (figure-only
-# runs, and every run with `bundle: 1`).
+# outputs, which Snakemake prefers to tack_run's pattern. The figure runs that no set makes
+# (most of the quick preset's) are bundled the same way, apart from the set runs. tack_run
+# makes the rest (a bundle's lone run, and every run with `bundle: 1`).
 
-#: Bundles of the set runs, {name: runs}; runs of one initial shape each, so a bundle has one input.
+#: Tack runs of the figures and movies the preset draws that are not set runs, in the spec's
+#: order (a movie draws the first run of its panel).
+_set_paths = {tack_path(s) for s in SET_RUNS}
+_drawn = ([r for f in FIGS for runs in FIG_SPEC[f]["specs"].values() for r in runs]
+          + [FIG_SPEC["movies"]["specs"][name][0] for name in MOVIES])
+FIGURE_ONLY_RUNS = [s for s in rs.unique(rs.tack_spec(r) for r in _drawn if r.get("kind") == "tack")
+                    if tack_path(s) not in _set_paths]
+
+#: Bundles {name: runs}; runs of one initial shape each, so a bundle has one input.
 TACK_BUNDLES = {}
 if config["bundle"] > 1:
-    TACK_BUNDLES = {name: runs for name, runs in
-                    rs.bundles(SET_RUNS, config["bundle"], R1_STEADY).items() if len(runs) > 1}
+    for _prefix, _group in (("", SET_RUNS), ("figures_", FIGURE_ONLY_RUNS)):
+        TACK_BUNDLES.update({_prefix + name: runs for name, runs in
+                             rs.bundles(_group, config["bundle"], R1_STEADY).items()
+                             if len(runs) > 1})
 
 
 rule tack_run:
