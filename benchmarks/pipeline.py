@@ -172,12 +172,14 @@ def main():
     args = p.parse_args()
     print_machine()
     preset = Path(args.configfile).stem if args.configfile else "paper"
-    res = Path(args.results_dir).resolve() if args.results_dir else results_dir(args.configfile)
+    res = (ROOT / args.results_dir).resolve() if args.results_dir else results_dir(args.configfile)
     cmd = [sys.executable, "-m", "snakemake", "-j", str(args.jobs), args.target]
     if args.configfile:
         cmd += ["--configfile", args.configfile]
     if args.results_dir:
-        cmd += ["--config", f"results_dir={res}"]
+        # as given (relative to the repository, where Snakemake runs): an absolute path would
+        # change every job's paths and params, so an existing build would rerun
+        cmd += ["--config", f"results_dir={args.results_dir}"]
     flags = "".join(f" {flag} {value}" for flag, value in (
         ("--configfile", args.configfile), ("-j", args.jobs), ("--target", args.target),
         ("--results-dir", args.results_dir)) if value is not None)
