@@ -58,13 +58,12 @@ RUNS = {
 }
 
 #: (file, function) of the profiled functions; a third entry restricts a function to the
-#: calls from the named callers (blob radii are also computed for a saved frame).
+#: calls from the named callers (the trailing edge off a step grid, `Simulation._te`).
 NEWTON = ("membrane.py", "newton")
-BIOT_SAVART = [("wake.py", "wake_self_velocity"), ("bound_sheet.py", "free_sheet_velocities")]
-SHEET_WAKE = [("bound_sheet.py", "sheet_velocity_at"), ("wake.py", "wake_velocity_at")]
+FREE_SHEET = [("bound_sheet.py", "free_sheet_velocities")]
+NODES = [("wake.py", "wake_velocity_at")]
 UPKEEP = [("wake.py", "coarsen"), ("wake.py", "absorbed_elements"), ("wake.py", "advect"),
-          ("wake.py", "absorbed_history_offset"),
-          ("wake.py", "blob_radii", ("attempt", "_radii"))]
+          ("wake.py", "absorbed_history_offset")]
 LOCAL_ERROR = [("simulation.py", "_local_error")]
 TE_KINEMATICS = [("simulation.py", "set_grid"), ("kinematics.py", "te_position", ("_te",))]
 FRAMES = [("runner.py", "save_frame")]
@@ -78,8 +77,8 @@ PARTS = (("quasi-Newton solve (`membrane.newton`)", True),
          ("- Jacobian builds", True),
          ("- the call from Python (unboxing its arguments)", True),
          ("- linear solves and updates (the rest)", True),
-         ("free-sheet velocities (`free_sheet_velocities`: Birkhoff-Rott, bound sheet and blob radii; before it, `wake_self_velocity`)", True),
-         ("bound sheet on the wake, wake on the nodes (`sheet_velocity_at`, `wake_velocity_at`)", True),
+         ("free-sheet velocities (`free_sheet_velocities`: Birkhoff-Rott, bound sheet, blob radii)", True),
+         ("free sheet on the nodes (`wake_velocity_at`)", True),
          ("free-sheet upkeep (advection, coarsening, blob radii, absorption kernels)", True),
          ("local error (`Simulation._local_error`)", False),
          ("trailing-edge kinematics (`set_grid`, `te_position`)", False),
@@ -245,7 +244,7 @@ def parts(run):
     resid = a["n_residuals"] * run["t_eval"]
     jac = a["n_jacobians"] * run["t_jac"]
     call = ncalls(st, NEWTON) * run["t_call"]
-    kernels = [cumtime(st, BIOT_SAVART), cumtime(st, SHEET_WAKE), cumtime(st, UPKEEP)]
+    kernels = [cumtime(st, FREE_SHEET), cumtime(st, NODES), cumtime(st, UPKEEP)]
     python = [cumtime(st, LOCAL_ERROR), cumtime(st, TE_KINEMATICS), cumtime(st, FRAMES)]
     step = cumtime(st, STEP)
     # the stand-in that copies newton's arguments runs inside Stepper.step: not glue

@@ -64,8 +64,8 @@ class PhysicsFailure(Exception):
 
 
 class SolveStatus(IntEnum):
-    """Outcome of a step's solve: `membrane.newton`'s return codes (CONVERGED, NOT_CONVERGED),
-    and what the step finds besides (a singular or non-finite system, a runaway state)."""
+    """Outcome of a step's solve: converged or not, as `membrane.newton` reports it, and what
+    the step finds besides (a singular or non-finite system, a runaway state)."""
     CONVERGED = 0
     NOT_CONVERGED = 1
     SINGULAR = 2
@@ -85,9 +85,9 @@ _STATUS_TEXT = {SolveStatus.CONVERGED: "converged",
 @dataclass(slots=True)
 class Attempt:
     """One tried step (`Simulation.attempt`): its size, end time and trailing edge, the
-    outcome of its solve, its local error estimate, which is None for a failed solve or a step
-    without an estimate, and what `Simulation.commit` needs to take it. Valid until the next
-    attempt: the solved state lives in the simulation's work arrays and trial buffers."""
+    outcome of its solve, its local error estimate (None unless the solve converged and an
+    estimate was asked for), and what `Simulation.commit` needs to take it. Valid until the
+    next attempt: the solved state lives in the simulation's work arrays and trial buffers."""
     h: float
     t1: float
     zte: complex
@@ -115,23 +115,27 @@ class Attempt:
 
 
 @jit
-def milne_difference(P, Zc, Ztc, du, a0, h, Zpred, Vpred, atol, rtol):
+def milne_difference(P, Zc, Ztc, du, a0, h, Zpred, Vpred, atol, rtol, dz, dv, sz):
     """max over nodes of |P (Z - Zpred)| and h |P (Zt - Vpred)|, each over atol + rtol |Z|,
     where Z, Zt are the solve's iterate Zc, Ztc less the unapplied correction du (interior
-    nodes: real parts, then imaginary parts) and P is the low-pass projection."""
+    nodes: real parts, then imaginary parts) and P is the low-pass projection. dz, dv and sz
+    are scratch of length m (the two differences and the weights)."""
     m = Zc.size
     ni = m - 2
+    for k in range(m):
+        d = du[k - 1] + 1j * du[ni + k - 1] if 0 < k < m - 1 else 0j
+        z = Zc[k] - d
+        dz[k] = z - Zpred[k]
+        dv[k] = Ztc[k] - a0 * d - Vpred[k]
+        sz[k] = atol + rtol * abs(z)
     e = 0.0
     for i in range(m):
         pz = 0j
         pv = 0j
         for k in range(m):
-            d = du[k - 1] + 1j * du[ni + k - 1] if 0 < k < m - 1 else 0j
-            pz += P[i, k] * (Zc[k] - d - Zpred[k])
-            pv += P[i, k] * (Ztc[k] - a0 * d - Vpred[k])
-        di = du[i - 1] + 1j * du[ni + i - 1] if 0 < i < m - 1 else 0j
-        sz = atol + rtol * abs(Zc[i] - di)
-        e = max(e, abs(pz) / sz, h * abs(pv) / sz)
+            pz += P[i, k] * dz[k]
+            pv += P[i, k] * dv[k]
+        e = max(e, abs(pz) / sz[i], h * abs(pv) / sz[i])
     return e
 
 
@@ -181,7 +185,7 @@ class Simulation:
                      "dipole_lost", "n_absorbed", "gamma_absorbed")
     REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
                "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
-               "_jinv_try", "_du", "_serial")
+               "_jinv_try", "_du", "_milne", "_serial")
     #: The arrays with one entry per free-sheet element (the first nw are live).
     WAKE_ARRAYS = ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw")
     #: Scratch of the same length: proximity search, and the free sheet of an attempt.
@@ -226,6 +230,8 @@ class Simulation:
         self.Jinv = np.zeros((2 * (m - 2), 2 * (m - 2)))
         self._jinv_try = self.Jinv.copy()
         self._du = np.zeros(2 * (m - 2))    # correction not applied to the accepted solve
+        self._milne = (np.empty(m, dtype=np.complex128), np.empty(m, dtype=np.complex128),
+                       np.empty(m))                # scratch of the local error estimate
         self._serial = 0
         self.have_jac = False
         self.jac_h = None
@@ -377,8 +383,9 @@ class Simulation:
         the BDF2 solution, as the accepted Newton iterate less the correction the solve did
         not apply (`membrane.newton`; zero for a prescribed shape). Both are O(h^3) accurate,
         so their difference estimates the local error; ERROR_CONSTANT is its constant-step
-        ratio to BDF2's own. Max norm over nodes of |difference| / (atol + rtol |zeta|). The bound circulation is left out: the
-        discrete shedding gives it a step-to-step ripple that does not shrink with h.
+        ratio to BDF2's own. Max norm over nodes of |difference| / (atol + rtol |zeta|). The
+        bound circulation is left out: the discrete shedding gives it a step-to-step ripple
+        that does not shrink with h.
         The difference is first projected onto the lower half of its Chebyshev modes: the
         grid-scale modes (a light membrane's stiff oscillation of the nodes next to the
         leading edge) are below the spatial resolution, and BDF2 damps them; resolving
@@ -386,7 +393,7 @@ class Simulation:
         """
         num = self.num
         e = milne_difference(self._lowpass, self.work.Z, self.work.Zt, self._du, a0, h, Zpred,
-                             Vpred, num.atol, num.rtol)
+                             Vpred, num.atol, num.rtol, *self._milne)
         return ERROR_CONSTANT * e
 
     # ---- stepping ----------------------------------------------------------------

@@ -228,4 +228,6 @@ def test_milne_difference_is_the_projected_scaled_max(rng):
     Z, Zt = Zc - dZ, Ztc - a0 * dZ
     sz = atol + rtol * np.abs(Z)
     ref = max(np.max(np.abs(P @ (Z - Zp)) / sz), np.max(h * np.abs(P @ (Zt - Vp)) / sz))
-    assert milne_difference(P, Zc, Ztc, du, a0, h, Zp, Vp, atol, rtol) == pytest.approx(ref, rel=1e-13)
+    scratch = (np.empty(m, dtype=complex), np.empty(m, dtype=complex), np.empty(m))
+    got = milne_difference(P, Zc, Ztc, du, a0, h, Zp, Vp, atol, rtol, *scratch)
+    assert got == pytest.approx(ref, rel=1e-13)
