@@ -4,10 +4,12 @@ Sample: the 18 (R3, T0, A) cells of Table I at R1 = 1, tack_time = 10, xi = 0, a
 R1 = 100, tack_time = 80, xi = 0.2, T0 = 0.1, A in {5, 10, 20}, R3 in {10, 100}. Every tack runs
 to t_f = 500 on one core, from the same steady shape, once with the default numerics and once
 with fixed steps (dt = 0.01, point shedding), and optionally (`--modes bending`) adaptive with
-the presets' bending rigidity R2 = 1e-4 from a steady shape with the same R2. Prints one row per run, then the median and mean
-wall time of each mode; with --write, puts the table into docs/performance.md.
+the presets' bending rigidity R2 = 1e-4 from a steady shape with the same R2 (with --rtols,
+once per tolerance). Prints one row per run, then the median and mean wall time of each mode;
+with --write, puts the table into docs/performance.md.
 
-    python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed bending] [--write]
+    python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed bending]
+        [--rtols 3e-5 1e-4] [--write]
 """
 import argparse
 import os
@@ -43,9 +45,16 @@ def main():
     ap.add_argument("--modes", nargs="+", choices=("adaptive", "fixed", "bending"),
                     default=["adaptive", "fixed"],
                     help="which modes to run (default: adaptive fixed)")
+    ap.add_argument("--rtols", nargs="+", type=float,
+                    help="the bending mode once per local error tolerance rtol (atol = rtol / 10; "
+                         "default: the default rtol only)")
     ap.add_argument("--write", action="store_true", help="write the table into docs/performance.md")
     args = ap.parse_args()
     modes = {m: num for m, num in MODES.items() if m.split()[0] in args.modes}
+    if args.rtols and "bending" in args.modes:
+        del modes["bending R2 = 1e-4 (adaptive)"]
+        for r in args.rtols:
+            modes[f"bending R2 = 1e-4, rtol = {r:g}"] = Numerics(R2=1e-4, rtol=r, atol=0.1 * r)
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     lines = [f"machine: {machine()}; t_f = {args.tf:g}", "",
              "| R1 | R3 | T0 | A | tack_time | xi | " + " | ".join(

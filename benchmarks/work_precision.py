@@ -19,10 +19,11 @@ among them. Cases:
 The reference of (b)-(e) is a fixed-step segment run at dt = 0.00125 for (c) and 0.0025 for the
 cases to t_f = 500 (the finest affordable there); its own uncertainty is estimated by the
 difference to the run at twice its step (printed). Every run starts from the same steady
-shape (computed once at the default numerics). Writes docs/work_precision.png and prints
-markdown tables (docs/convergence.md).
+shape (computed once at the default numerics, with the bending rigidity --R2). Writes
+docs/work_precision.png and prints markdown tables (docs/convergence.md).
 
-    python benchmarks/work_precision.py [--cases abcde] [--quick]
+    python benchmarks/work_precision.py [--cases abcde] [--quick] [--R2 1e-4]
+        [--methods adaptive] [--rtols 1e-3 3e-4 1e-4]
 """
 import argparse
 import os
@@ -52,22 +53,27 @@ TITLES = {"a": "(a) Wagner", "b": "(b) non-flipping tack", "c": "(c) marginal sn
 DT_REF = {"b": 0.0025, "c": 0.00125, "d": 0.0025, "e": 0.0025}
 
 
+KINDS = ("fixed point", "fixed segment", "adaptive")
+
+
 def fixed(dt, shedding, **kw):
     return Numerics(fixed_step=True, dt=dt, shedding=shedding, **kw)
 
 
-def methods(quick):
+def methods(quick, R2=0.0, kinds=KINDS, rtols=None):
+    """(kind, label, Numerics) of every method of the study, with bending rigidity R2."""
     dts = (0.02, 0.01) if quick else (0.02, 0.01, 0.005)
-    rtols = (1e-3, 1e-4) if quick else sorted({1e-3, 1e-4, Numerics().rtol, 1e-5, 3e-6, 1e-6},
-                                               reverse=True)
-    out = [("fixed point", f"dt={dt:g}", fixed(dt, "point")) for dt in dts]
-    out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment")) for dt in dts]
-    out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r)) for r in rtols]
-    return out
+    if rtols is None:
+        rtols = (1e-3, 1e-4) if quick else (1e-3, 1e-4, Numerics().rtol, 1e-5, 3e-6, 1e-6)
+    rtols = sorted(set(rtols), reverse=True)
+    out = [("fixed point", f"dt={dt:g}", fixed(dt, "point", R2=R2)) for dt in dts]
+    out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment", R2=R2)) for dt in dts]
+    out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r, R2=R2)) for r in rtols]
+    return [row for row in out if row[0] in kinds]
 
 
-def reference_numerics(dt):
-    return fixed(dt, "segment")
+def reference_numerics(dt, R2=0.0):
+    return fixed(dt, "segment", R2=R2)
 
 
 def wagner(num, A_deg=2.0, t_end=20.0):
@@ -109,28 +115,40 @@ def main():
     ap.add_argument("--cases", default="abcde", help="which cases to run (default abcde)")
     ap.add_argument("--quick", action="store_true", help="fewer methods, for a smoke test")
     ap.add_argument("--plot", default="docs/work_precision.png", help="output figure")
+    ap.add_argument("--R2", type=float, default=0.0,
+                    help="bending rigidity of every run and steady shape (default 0, the paper's "
+                         "membrane; the presets use 1e-4)")
+    ap.add_argument("--methods", nargs="+", choices=("point", "segment", "adaptive"),
+                    default=["point", "segment", "adaptive"],
+                    help="which methods to run (default all: fixed point, fixed segment, adaptive)")
+    ap.add_argument("--rtols", nargs="+", type=float,
+                    help="tolerances of the adaptive runs (default 1e-3 1e-4 3e-5 1e-5 3e-6 1e-6)")
     args = ap.parse_args()
+    kinds = [k for k in KINDS if k.split()[-1] in args.methods]
+    study = methods(args.quick, args.R2, kinds, args.rtols)
     print_machine()
+    print(f"bending rigidity R2 = {args.R2:g}")
     results = {}
     for case in args.cases:
         print(f"\n### {TITLES[case]}\n", flush=True)
         rows = []
         if case == "a":
-            for kind, label, num in methods(args.quick):
+            for kind, label, num in study:
                 q = wagner(num)
                 rows.append((kind, label, q["wall"], q["err"], q))
         else:
             p = TACKS[case]
-            steady = simulate_steady(p["R3"], p["T0"], p["A"], progress=False)
+            steady = simulate_steady(p["R3"], p["T0"], p["A"], numerics=Numerics(R2=args.R2),
+                                     progress=False)
             dt_ref = DT_REF[case]
-            ref = tack(case, reference_numerics(dt_ref), steady)
-            ref2 = tack(case, reference_numerics(2 * dt_ref), steady)
+            ref = tack(case, reference_numerics(dt_ref, args.R2), steady)
+            ref2 = tack(case, reference_numerics(2 * dt_ref, args.R2), steady)
             print(f"reference dt = {dt_ref:g}: wall {ref['wall']:.1f} s, status {ref['status']}, "
                   f"t_reached {ref['t_reached']:.2f}, y_dist {ref['y_dist']:.6g}, t_cross "
                   f"{ref['t_cross']:.4f}, lift(t_f) {ref['lift']:.6g}; its uncertainty "
                   f"(difference to dt = {2 * dt_ref:g}): {error(case, ref2, ref):.2e}\n",
                   flush=True)
-            for kind, label, num in methods(args.quick):
+            for kind, label, num in study:
                 q = tack(case, num, steady)
                 rows.append((kind, label, q["wall"], error(case, q, ref), q))
         print("| method | setting | wall s | steps | error | status |")

@@ -12,8 +12,8 @@ results_dir: results
 numerics:
   m: 49          # Chebyshev-Lobatto nodes (docs/convergence.md)
   fixed_step: false  # error-controlled steps (docs/convergence.md); true: constant steps dt
-  rtol: 3.0e-5   # local-error tolerance of the adaptive step, relative (docs/convergence.md) ...
-  atol: 3.0e-6   # ... and absolute (half-chords)
+  rtol: 3.0e-4   # local-error tolerance of the adaptive step, relative (docs/convergence.md) ...
+  atol: 3.0e-5   # ... and absolute (half-chords)
   dt_max: 0.1    # largest adaptive step
   dt_min: 1.0e-6 # a run whose error control needs a smaller step ends failed
   delta: 0.2     # blob radius of the free sheet

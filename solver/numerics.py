@@ -28,8 +28,8 @@ class Numerics:
     max_halvings: int = 3
     shedding: str = "segment"   # newest vorticity: "segment" behind the TE or "point" (blob at the TE)
     fixed_step: bool = False    # True: every step is dt; False: error-controlled steps
-    rtol: float = 3e-5          # local error tolerance of adaptive steps, relative ...
-    atol: float = 3e-6          # ... and absolute (half-chords)
+    rtol: float = 3e-4          # local error tolerance of adaptive steps, relative ...
+    atol: float = 3e-5          # ... and absolute (half-chords)
     dt_max: float = 0.1         # largest adaptive step
     dt_min: float = 1e-6        # an adaptive step that must go below this ends the run
     wrinkling: bool = False     # True: no compressive tension, T = max(T0 + R3 (ds/dalpha - 1), 0)

@@ -197,8 +197,8 @@ def _adaptive(loop, resumed):
         # checkpoints only at save times, where the trailing-edge grid starts afresh: a
         # resumed run then repeats the same operations
         loop.tick(dict(k=k, ctrl=ctrl.get_state(),
-                       interval=[loop.n_interval, loop.h_lo, loop.h_hi]), k == len(saves),
-                  can_checkpoint=saved)
+                       interval=[loop.n_interval, loop.h_lo, loop.h_hi]) if saved else None,
+                  k == len(saves), can_checkpoint=saved)
     return "completed", ""
 
 

@@ -115,6 +115,15 @@ class Attempt:
 
 
 @jit
+def runaway(sa, max_stretch):
+    """Whether a stretch ds/dalpha is not finite or above max_stretch."""
+    for v in sa:
+        if not np.isfinite(v) or v > max_stretch:
+            return True
+    return False
+
+
+@jit
 def milne_difference(P, Zc, Ztc, du, a0, h, Zpred, Vpred, atol, rtol, dz, dv, sz):
     """max over nodes of |P (Z - Zpred)| and h |P (Zt - Vpred)|, each over atol + rtol |Z|,
     where Z, Zt are the solve's iterate Zc, Ztc less the unapplied correction du (interior
@@ -185,7 +194,7 @@ class Simulation:
                      "dipole_lost", "n_absorbed", "gamma_absorbed")
     REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
                "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
-               "_jinv_try", "_du", "_milne", "_serial")
+               "_jinv_try", "_du", "_milne", "_serial", "_phys_c", "_phys_of")
     #: The arrays with one entry per free-sheet element (the first nw are live).
     WAKE_ARRAYS = ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw")
     #: Scratch of the same length: proximity search, and the free sheet of an attempt.
@@ -193,6 +202,7 @@ class Simulation:
 
     def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
+        self._phys_of = self._phys_c = None
         self.kin = kinematics
         self.num = numerics
         m = numerics.m
@@ -290,7 +300,9 @@ class Simulation:
         return np.concatenate([Z[1:-1].real, Z[1:-1].imag])
 
     def _phys(self):
-        return membrane_phys(self.R1, self.R3, self.T0, self.num)
+        if self._phys_of is not self.num:      # built once per settings
+            self._phys_c, self._phys_of = membrane_phys(self.R1, self.R3, self.T0, self.num), self.num
+        return self._phys_c
 
     def set_grid(self, t0, dt, n):
         """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n
@@ -337,9 +349,12 @@ class Simulation:
 
     def _free_sheet(self, h, zw, gw, d2w):
         n = self.num
-        d2new = self._delta0(h) ** 2 + (n.delta ** 2 if n.taper <= 0 else
-                                 n.delta ** 2 * (1 - np.exp(-(n.place * h / n.taper) ** 2)))
-        return FreeSheet(zw, gw, d2w, self.nw, d2new, n.place, h, n.shedding == "segment")
+        segment = n.shedding == "segment"
+        # the squared blob radius of a point-shed element (the segment model has none)
+        d2new = 0.0 if segment else self._delta0(h) ** 2 + (
+            n.delta ** 2 if n.taper <= 0 else
+            n.delta ** 2 * (1 - np.exp(-(n.place * h / n.taper) ** 2)))
+        return FreeSheet(zw, gw, d2w, self.nw, d2new, n.place, h, segment)
 
     def _ensure_capacity(self):
         if self.nw + 2 > self.zw.size:
@@ -425,8 +440,7 @@ class Simulation:
         wake_velocity_at(Zm, zw, gw, nw, d2w, work.W)
         status, its, nj, nev, gnew, znew, jinv = self._solve(
             Zm, zte, hist, self._free_sheet(h, zw, gw, d2w), a0)
-        sa = work.sa
-        if status == 0 and (not np.all(np.isfinite(sa)) or sa.max() > MAX_STRETCH):
+        if status == 0 and runaway(work.sa, MAX_STRETCH):
             status = SolveStatus.RUNAWAY
         status = SolveStatus(status)
         err = None

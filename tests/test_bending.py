@@ -2,7 +2,9 @@
 import numpy as np
 import pytest
 
+from solver.api import simulate_steady, simulate_tack
 from solver.membrane import add_bending_shear, matvec, operators
+from solver.numerics import Numerics
 
 
 @pytest.mark.parametrize("m", [33, 49])
@@ -49,3 +51,23 @@ def test_a_circle_arc_carries_a_constant_moment_and_no_shear():
     M, dM = np.zeros(m), np.zeros(m)
     add_bending_shear(ops.D, Za, Zaa, sa, 1j * Za / sa, R2, M, dM, Ts)
     np.testing.assert_allclose(M[1:-1], -R2 / R, rtol=1e-9)
+
+
+@pytest.mark.slow
+def test_a_heavy_membrane_that_folds_without_bending_rigidity_runs_on_with_it():
+    """A sweep run of the paper preset (R1 = 100, R3 = 10, T0 = 0.1, A = 5 deg, tack time 10,
+    xi = 0.2) that folds at its leading edge without bending rigidity, compressed there
+    (docs/failures.md), runs on with R2 = 1e-4, its total circulation zero to round-off."""
+    runs = {}
+    for R2 in (0.0, 1e-4):
+        num = Numerics(R2=R2)
+        steady = simulate_steady(10.0, 0.1, 5.0, numerics=num, progress=False)
+        runs[R2] = simulate_tack(steady, 100.0, 10.0, xi=0.2, tf=16.0, numerics=num,
+                                 progress=False)
+    folded, bent = runs[0.0], runs[1e-4]
+    assert folded.attrs["status"] == "failed" and folded.attrs["t_reached"] < 16.0
+    assert folded.attrs["failure_mechanism"] == "fold, leading edge"
+    assert np.nanmin(folded.series["tension_min"]) < 0.0
+    assert bent.attrs["status"] == "completed" and bent.attrs["t_reached"] == 16.0
+    kelvin = bent.series["gamma_bound"][-1] + bent.wake["gamma"].sum()
+    assert abs(kelvin) < 1e-10 * np.abs(bent.series["gamma_bound"]).max()

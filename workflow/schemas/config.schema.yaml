@@ -135,8 +135,8 @@ properties:
       m: {type: integer, minimum: 9, maximum: 257, description: Chebyshev-Lobatto nodes}
       fixed_step: {type: boolean, default: false, description: "constant steps dt (true) or error-controlled steps (false, docs/convergence.md)"}
       dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: the constant time step of fixed_step runs}
-      rtol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 3.0e-5, description: relative local-error tolerance of adaptive steps}
-      atol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 3.0e-6, description: absolute local-error tolerance of adaptive steps (half-chords)}
+      rtol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 3.0e-4, description: relative local-error tolerance of adaptive steps}
+      atol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 3.0e-5, description: absolute local-error tolerance of adaptive steps (half-chords)}
       dt_max: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1, description: largest adaptive step}
       dt_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: smallest adaptive step; a run that needs a smaller one ends failed}
       delta: {type: number, exclusiveMinimum: 0, maximum: 5, description: blob radius of the free sheet}
