@@ -44,10 +44,12 @@ def variations(R2, m97):
 
 
 def result(folder, run, settings):
-    stem = "_".join(f"{k}={v:g}" for k, v in {**run, **settings}.items())
+    num = Numerics(**settings)
+    # the tolerances are named even when they are the defaults, which have changed before
+    named = {**run, **settings, "rtol": num.rtol, "atol": num.atol}
+    stem = "_".join(f"{k}={v:g}" for k, v in named.items())
     path = Path(folder) / f"{stem}.h5"
     if not path.exists():
-        num = Numerics(**settings)
         steady = simulate_steady(run["R3"], run["T0"], run["A"], numerics=num, progress=False)
         res = simulate_tack(steady, run["R1"], run["tack_time"], xi=run["xi"], numerics=num,
                             progress=False)
