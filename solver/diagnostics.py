@@ -505,6 +505,11 @@ def contact_summary(series):
     return out
 
 
+#: The series `summarize` reads (besides t): what a table needs to load of a file.
+SUMMARY_SERIES = ("x", "y", "lift", "drag", "lift_noLES", "drag_noLES", "prox_dist",
+                  "tension_min", "turn_max")
+
+
 def summarize(result):
     """One run as a flat dict of plain Python values (docs/interfaces.md).
 

@@ -202,23 +202,28 @@ def read_provenance(path):
         raise ResultFileError(f"{path}: not a readable HDF5 result file ({_why(exc)})") from None
 
 
-def _arrays(group, skip=()):
-    """The result's datasets of a group (not the dimension scales that only label axes).
-    group[k], not group.items(): items() hides a link that no longer resolves (corruption)."""
+def _arrays(group, skip=(), only=None):
+    """The result's datasets of a group (not the dimension scales that only label axes),
+    or only those named in `only` (None: all). group[k], not group.items(): items() hides
+    a link that no longer resolves (corruption)."""
     out = {}
     for k in group.keys():
+        if only is not None and k not in only:
+            continue
         v = group[k]
         if isinstance(v, h5py.Dataset) and k not in skip and not is_bookkeeping(v):
             out[k] = v[()]
     return out
 
 
-def load(path):
-    """Read a whole result file (read-only) into a `Result`.
+def load(path, series=None):
+    """Read a result file (read-only) into a `Result`: all of it, or with `series` (names
+    of root datasets) only t and those series, and no free sheet.
 
     Raises `ResultFileError` (one line naming the file) for a missing, truncated, corrupt
     (checksum mismatch) or inconsistent file (see `check_result`).
     """
+    only = None if series is None else {"t", *series}
     f = _open(path)
     try:
         with f:
@@ -227,10 +232,11 @@ def load(path):
             if "kind" not in attrs or "alpha" not in f or "t" not in f:
                 raise ResultFileError(f"{path}: not a solver result file (missing kind/alpha/t)")
             alpha = f["alpha"][()]
-            series = _arrays(f, skip=("alpha",))
-            wake = _arrays(f["wake"]) if "wake" in f else {}
-            extra = _arrays(f["extra"]) if "extra" in f else {}
-            snaps = _arrays(f["wake_snapshots"]) if "wake_snapshots" in f else {}
+            series = _arrays(f, skip=("alpha",), only=only)
+            whole = only is None
+            wake = _arrays(f["wake"]) if whole and "wake" in f else {}
+            extra = _arrays(f["extra"]) if whole and "extra" in f else {}
+            snaps = _arrays(f["wake_snapshots"]) if whole and "wake_snapshots" in f else {}
     except ResultFileError:
         raise
     except Exception as exc:  # truncated/corrupt data: h5py raises OSError, KeyError, ...

@@ -218,3 +218,24 @@ def test_read_table_reads_both_formats(tack_files, tmp_path):
     for name in ("R1", "m", "newton_maxit", "lift"):      # a missing typed value is NaN
         assert np.array_equal(column(typed, name), column(csv, name), equal_nan=True), name
     assert read_table(tmp_path / "missing.parquet").empty
+
+
+def test_worker_processes_give_the_same_table(tmp_path):
+    """Summarising the files in worker processes keeps their order and values."""
+    paths = [_result(tmp_path / f"r{i}.h5", "tack", **{**TACK, "R1": 10.0 ** (i - 2),
+                                                       "xi": 0.1 * (i % 3 - 1)})
+             for i in range(5)]
+    one = tables.build_runs_table(paths)
+    pd.testing.assert_frame_equal(tables.build_runs_table(paths, processes=2), one)
+    assert list(one["R1"]) == sorted(one["R1"])
+
+
+def test_a_table_loads_only_the_series_it_summarises(tack_files):
+    """`io.load(path, series=...)` reads t and the named series and no free sheet, and the
+    summary of such a load is the summary of the whole file."""
+    from solver.diagnostics import SUMMARY_SERIES, summarize
+    a, _ = tack_files
+    part = io.load(a, series=SUMMARY_SERIES)
+    assert set(part.series) == {"t"} | (set(SUMMARY_SERIES) & set(io.load(a).series))
+    assert "p" not in part.series and part.wake == {} and part.wake_snapshots == {}
+    assert summarize(part) == summarize(io.load(a))

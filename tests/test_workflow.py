@@ -47,8 +47,14 @@ def is_tack(rule):
     return rule == "tack_run" or re.fullmatch(r"tack_bundle_\d+", rule) is not None
 
 
+def is_steady(rule):
+    """A rule that makes steady shapes: steady_run, or a bundle of them (config `bundle`)."""
+    return rule == "steady_run" or re.fullmatch(r"steady_bundle_\d+", rule) is not None
+
+
 def job_counts(*args, tmp_path, config=()):
-    """Jobs per rule of a dry-run (the 'Job stats' table); bundles summed as 'tack_bundle'."""
+    """Jobs per rule of a dry-run (the 'Job stats' table); bundles summed as 'tack_bundle'
+    and 'steady_bundle'."""
     out = snakemake("-n", *args, "--quiet", "rules", tmp_path=tmp_path, config=config)
     text = out.stdout + out.stderr
     table = text.split("Job stats:")[1]
@@ -57,7 +63,8 @@ def job_counts(*args, tmp_path, config=()):
         parts = line.split()
         if len(parts) != 2 or not parts[1].isdigit():
             break
-        name = "tack_bundle" if re.fullmatch(r"tack_bundle_\d+", parts[0]) else parts[0]
+        bundle = re.fullmatch(r"(tack|steady)_bundle_\d+", parts[0])
+        name = f"{bundle.group(1)}_bundle" if bundle else parts[0]
         counts[name] = counts.get(name, 0) + int(parts[1])
     return counts
 
@@ -106,6 +113,10 @@ def tack_runs(files):
     return {key(parse_run(f)) for f, r in files if is_tack(r)}
 
 
+def steady_runs(files):
+    return {key(parse_run(f)) for f, r in files if is_steady(r)}
+
+
 # ---------------------------------------------------------------- DAG shape
 
 
@@ -140,8 +151,11 @@ def test_paper_all_builds_each_run_once(tmp_path):
     assert len(tack) == len(set(tack)) == 566
     counts = job_counts("all", tmp_path=tmp_path)
     assert counts["tack_bundle"] == 95 and "tack_run" not in counts
-    # 44 (fig. 4) + 42 (fig. 5) steady runs, 3 in both
-    assert counts["steady_run"] == 83
+    # 44 (fig. 4) + 42 (fig. 5) steady runs, 3 in both: the 18 initial shapes in 3 bundles,
+    # the other 65 in 11
+    steady = [f for f, r in files if is_steady(r)]
+    assert len(steady) == len(set(steady)) == 83
+    assert counts["steady_bundle"] == 14 and "steady_run" not in counts
     assert counts["figure"] == len(FIGURES)
     assert counts["movie"] == len(FIGURE_SPEC["movies"]["panels"])
     for rule in ("runs_table", "steady_table", "make_table1", "paper_check"):
@@ -189,6 +203,16 @@ def test_bundles_cover_each_run_once_per_initial_shape(params, size):
         assert max(sizes) - min(sizes) <= 1 and len(sizes) == -(-sum(sizes) // size)
 
 
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 90), st.integers(1, 12))
+def test_parts_cut_a_list_into_near_equal_parts_in_order(n, size):
+    parts = rs.parts(list(range(n)), size, "k")
+    assert [i for p in parts.values() for i in p] == list(range(n))
+    sizes = [len(p) for p in parts.values()]
+    assert len(sizes) == -(-n // size) and max(sizes) <= size and max(sizes) - min(sizes) <= 1
+    assert all(name.endswith(f"of{len(sizes)}_{len(p)}runs") for name, p in parts.items())
+
+
 @pytest.mark.slow
 def test_paper_bundles_hold_the_set_runs(tmp_path):
     """Default preset: every set run in exactly one bundle of at most 6 runs of one initial
@@ -204,7 +228,7 @@ def test_paper_bundles_hold_the_set_runs(tmp_path):
         assert 2 <= len(members) <= 6 and len({(r["R3"], r["T0"], r["A"]) for r in members}) == 1
     lines = {}
     for cmd, line in run_commands(snakemake("all", "-n", "-p", tmp_path=tmp_path).stdout).values():
-        if " -m solver batch " in line:
+        if " -m solver batch " in line and cmd[0] == "tack":
             lines.setdefault(line, set()).add(cmd[cmd.index("--initial") + 1])
     assert len(lines) == 95 and all(len(initial) == 1 for initial in lines.values())
     assert not any(is_tack(r) and r != "tack_run"
@@ -244,7 +268,8 @@ def job_resources(out):
     for block in re.split(r"\n(?=(?:local)?rule \w+:\n)", out):
         rule = re.match(r"(?:local)?rule (\w+):", block)
         res = re.search(r"^    resources: (.*)$", block, re.M)
-        if rule and res and (rule.group(1) in ("steady_run", "flipmap_point") or is_tack(rule.group(1))):
+        if rule and res and (rule.group(1) == "flipmap_point" or is_tack(rule.group(1))
+                             or is_steady(rule.group(1))):
             jobs.append((rule.group(1), dict(kv.split("=", 1) for kv in res.group(1).split(", "))))
     return jobs
 
@@ -262,11 +287,13 @@ def test_run_jobs_take_their_resources_from_the_config(tmp_path):
     want = {k: dict(v) for k, v in QUICK["resources"].items()}
     want["steady"]["runtime"] = 7
     kinds = {"steady_run": "steady", "tack_run": "tack", "flipmap_point": "flipmap"}
-    assert {r for r, _ in jobs} >= set(kinds) and any(is_tack(r) and r != "tack_run" for r, _ in jobs)
+    assert {r for r, _ in jobs} >= set(kinds)
+    assert any(is_tack(r) and r != "tack_run" for r, _ in jobs)
+    assert any(is_steady(r) and r != "steady_run" for r, _ in jobs)
     n_runs = {m.group(1): len(m.group(2).split(", ")) for m in re.finditer(
-        r"rule (tack_bundle_\d+):\n    input: .*\n    output: (.*)\n", out)}
+        r"rule ((?:tack|steady)_bundle_\d+):\n(?:    input: .*\n)?    output: (.*)\n", out)}
     for rule, res in jobs:
-        w = want[kinds.get(rule, "tack")]
+        w = want["steady" if is_steady(rule) else kinds.get(rule, "tack")]
         assert int(res["mem_mb"]) == w["mem_mb"], rule
         assert int(res["runtime"]) == w["runtime"] * n_runs.get(rule, 1), rule
 
@@ -305,17 +332,18 @@ def test_figure_target_depends_on_its_runs(fig, tmp_path, paper_sets):
 @pytest.mark.slow
 def test_quick_preset_same_dag_shape(tmp_path):
     def shape(counts):      # the paper's figure runs are all bundled, the quick preset's not
-        return {"tack" if is_tack(r) or r == "tack_bundle" else r for r in counts}
+        return {"tack" if is_tack(r) or r == "tack_bundle" else
+                "steady" if is_steady(r) or r == "steady_bundle" else r for r in counts}
     paper = job_counts("all", tmp_path=tmp_path)
     quick = job_counts("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
     assert shape(quick) == shape(paper)
     assert quick["figure"] == paper["figure"]
     files = dag_files("all", "--configfile", "config/quick.yaml", tmp_path=tmp_path)
-    assert len(tack_runs(files)) <= 60 and quick["steady_run"] <= 25
+    assert len(tack_runs(files)) <= 60 and len(steady_runs(files)) <= 25
     for fig in FIGURES:
         tack, steady = expected_runs(FIGURE_SPEC[fig], limit=1)
         assert tack <= tack_runs(files)
-        assert steady <= files_by_rule(files, "steady_run")
+        assert steady <= steady_runs(files)
 
 
 @pytest.mark.slow
@@ -359,8 +387,9 @@ def test_only_solver_runs_are_cluster_jobs(tmp_path):
     local = json.loads(proc.stdout.splitlines()[-1])
     assert {"runs_table", "steady_table", "figure", "movie", "all"} <= set(local)
     cluster = {rule for rule, is_local in local.items() if not is_local}
-    bundles = {rule for rule in cluster if is_tack(rule) and rule != "tack_run"}
-    assert len(bundles) == 95
+    bundles = {rule for rule in cluster if rule not in ("tack_run", "steady_run")
+               and (is_tack(rule) or is_steady(rule))}
+    assert len(bundles) == 95 + 14
     assert cluster - bundles == {"steady_run", "tack_run", "flipmap_point"}
 
 
@@ -690,7 +719,7 @@ def run_commands(out):
 def test_run_commands_follow_the_cli_contract(tmp_path):
     """Shell commands of the run jobs: resolution flags, --bump only at A = 0, no thread
     variables of their own (test_snakemake_sets_the_threads_of_a_job); a bundle's runs get
-    exactly the commands tack_run gives them."""
+    exactly the commands tack_run and steady_run give them."""
     out = snakemake("fig04", "fig07", "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout
     runs = run_commands(out)
     steady = [cmd for cmd, _ in runs.values() if cmd[0] == "steady"]
@@ -713,10 +742,11 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
 
     bundled = run_commands(snakemake("fig07", "-n", "-p", tmp_path=tmp_path).stdout)
     batch = {o: cmd for o, (cmd, line) in bundled.items() if " -m solver batch " in line}
-    assert len(batch) > 5 and all(cmd[0] == "tack" for cmd in batch.values())
+    assert len(batch) > 5 and {cmd[0] for cmd in batch.values()} == {"steady", "tack"}
     assert {o for o, (cmd, _) in runs.items() if cmd[0] == "tack"} <= set(batch)
     alone = run_commands(snakemake(*batch, "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout)
-    assert {o: cmd for o, (cmd, line) in alone.items() if " -m solver tack " in line} == batch
+    assert not any(" -m solver batch " in line for _, line in alone.values())
+    assert {o: cmd for o, (cmd, _) in alone.items() if o in batch} == batch
 
 
 def test_snakemake_sets_the_threads_of_a_job(tmp_path):

@@ -7,6 +7,8 @@ docs/interfaces.md). Result files are opened read-only. A file that cannot be re
 `solver.io.ResultFileError` naming it: a table is never built from a partial set.
 """
 import math
+import multiprocessing
+import os
 from dataclasses import fields
 from pathlib import Path
 
@@ -72,9 +74,9 @@ def typed(df):
 def summarize_file(path):
     """Summary dict of one result file (`solver.diagnostics.summarize` of the loaded file),
     with the version, commit and dirty flag of its /provenance (PROVENANCE)."""
-    from ..diagnostics import summarize
+    from ..diagnostics import SUMMARY_SERIES, summarize
 
-    summary = summarize(load(path))
+    summary = summarize(load(path, series=SUMMARY_SERIES))
     prov = read_provenance(path)
     summary.update({col: prov[key] for col, key in PROVENANCE.items() if key in prov})
     return summary
@@ -103,11 +105,18 @@ def _membership(sets):
             "slack": "slack" in kinds}
 
 
-def _summaries(paths, kind, summarize):
+def _summaries(paths, kind, summarize, processes=1):
     """(path, summary) for each file, refusing a file of another kind or one whose
-    parameters are not those its path names (a result copied onto another run's path)."""
-    for p in paths:
-        summary = summarize(p)
+    parameters are not those its path names (a result copied onto another run's path).
+    With processes > 1 the files are summarised by that many worker processes, in order."""
+    paths = list(paths)
+    if processes > 1 and len(paths) > 1:
+        n = min(processes, len(paths), os.cpu_count() or 1)
+        with multiprocessing.get_context("fork").Pool(n) as pool:
+            summaries = pool.map(summarize, paths, chunksize=8)
+    else:
+        summaries = map(summarize, paths)
+    for p, summary in zip(paths, summaries):
         if summary.get("kind", kind) != kind:
             raise ValueError(f"{p}: a {summary.get('kind')} run in the table of {kind} runs")
         wrong = mismatch(p, summary, kind)
@@ -116,15 +125,16 @@ def _summaries(paths, kind, summarize):
         yield p, summary
 
 
-def build_runs_table(paths, sets=None, summarize=summarize_file):
+def build_runs_table(paths, sets=None, summarize=summarize_file, processes=1):
     """DataFrame with one row per tack result file (columns RUNS_COLUMNS), sorted by parameters.
 
     `sets` maps a path to its ';'-joined set labels (``sweeps:<name>``, ``overshoot:<name>``,
-    ``slack:<name>``), which give the boolean columns sweep / overshoot / slack.
+    ``slack:<name>``), which give the boolean columns sweep / overshoot / slack. `processes`
+    summarise the files side by side.
     """
     sets = sets or {}
     rows = []
-    for p, summary in _summaries(paths, "tack", summarize):
+    for p, summary in _summaries(paths, "tack", summarize, processes):
         labels = sets.get(str(p), "")
         r = row(summary, p, TACK_PARAMS, TACK_RESULTS, labels)
         r.update(_membership(labels))
@@ -133,11 +143,11 @@ def build_runs_table(paths, sets=None, summarize=summarize_file):
     return df.sort_values(list(TACK_KEYS), kind="stable", ignore_index=True)
 
 
-def build_steady_table(paths, sets=None, summarize=summarize_file):
+def build_steady_table(paths, sets=None, summarize=summarize_file, processes=1):
     """DataFrame with one row per steady result file (columns STEADY_COLUMNS), sorted by parameters."""
     sets = sets or {}
     rows = []
-    for p, summary in _summaries(paths, "steady", summarize):
+    for p, summary in _summaries(paths, "steady", summarize, processes):
         rows.append(row(summary, p, STEADY_PARAMS, STEADY_RESULTS, sets.get(str(p), "")))
     df = typed(pd.DataFrame(rows, columns=list(STEADY_COLUMNS)))
     return df.sort_values(["R3", "A", "T0", "R1"], kind="stable", ignore_index=True)
@@ -156,11 +166,11 @@ def _write(df, out_csv):
     return df
 
 
-def write_runs_table(paths, out_csv, sets=None, summarize=summarize_file):
+def write_runs_table(paths, out_csv, sets=None, summarize=summarize_file, processes=1):
     """Write runs.csv and runs.parquet beside it (atomically); return the DataFrame."""
-    return _write(build_runs_table(paths, sets, summarize), out_csv)
+    return _write(build_runs_table(paths, sets, summarize, processes), out_csv)
 
 
-def write_steady_table(paths, out_csv, sets=None, summarize=summarize_file):
+def write_steady_table(paths, out_csv, sets=None, summarize=summarize_file, processes=1):
     """Write steady.csv and steady.parquet beside it (atomically); return the DataFrame."""
-    return _write(build_steady_table(paths, sets, summarize), out_csv)
+    return _write(build_steady_table(paths, sets, summarize, processes), out_csv)

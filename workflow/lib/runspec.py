@@ -163,11 +163,18 @@ def bundles(runs, size, R1_steady):
         groups.setdefault(key, []).append(s)
     out = {}
     for key, group in groups.items():
-        parts = -(-len(group) // size)
-        small, extra = divmod(len(group), parts)
-        start = 0
-        for j in range(parts):
-            n = small + (j < extra)
-            out[f"{key}_part{j + 1}of{parts}_{n}runs"] = group[start:start + n]
-            start += n
+        out.update(parts(group, size, key))
+    return out
+
+
+def parts(runs, size, key):
+    """`runs` cut into as few parts of at most `size` runs as it takes, sizes differing by at
+    most one: {f"{key}_part<j>of<n>_<count>runs": [runs]}, in order."""
+    n_parts = -(-len(runs) // size)
+    small, extra = divmod(len(runs), n_parts)
+    out, start = {}, 0
+    for j in range(n_parts):
+        n = small + (j < extra)
+        out[f"{key}_part{j + 1}of{n_parts}_{n}runs"] = runs[start:start + n]
+        start += n
     return out

@@ -158,6 +158,19 @@ MOVIES = {name: paths[0] for name, paths in _movie_panels.items() if paths}
 if config["figures"]["max_movies"] is not None:
     MOVIES = dict(list(MOVIES.items())[: config["figures"]["max_movies"]])
 
+#: Runs of the figures and movies the preset draws (a movie draws the first run of its panel).
+_drawn = ([r for f in FIGS for runs in FIG_SPEC[f]["specs"].values() for r in runs]
+          + [FIG_SPEC["movies"]["specs"][name][0] for name in MOVIES])
+_set_paths = {tack_path(s) for s in SET_RUNS}
+#: Their tack runs that are not set runs, in the spec's order.
+FIGURE_ONLY_RUNS = [s for s in rs.unique(rs.tack_spec(r) for r in _drawn if r.get("kind") == "tack")
+                    if tack_path(s) not in _set_paths]
+#: Every steady shape the preset's `all` makes: the steady sets', the tacks' initial shapes,
+#: and those the figures draw.
+ALL_STEADY_RUNS = rs.unique(STEADY_RUNS + [rs.initial_of(s, R1_STEADY) for s in FIGURE_ONLY_RUNS]
+                            + [rs.steady_spec(r, R1_STEADY) for r in _drawn
+                               if r.get("kind") == "steady"])
+
 
 def figure_png(fig):
     return f"{RES}/figures/{fig}.png"
@@ -222,12 +235,14 @@ def numerics_args():
     return args
 
 
-def steady_args(wildcards):
-    args = [f"--R1 {wildcards.R1}", f"--R3 {wildcards.R3}", f"--T0 {wildcards.T0}",
-            f"--A {wildcards.A}"] + numerics_args()
+def steady_args(spec):
+    """Flags of one steady run besides -o; spec: a run dict or steady_run's wildcards."""
+    if not isinstance(spec, dict):
+        spec = {k: getattr(spec, k) for k in ("R1", "R3", "T0", "A")}
+    args = [f"--{k} {rs.fmt(spec[k])}" for k in ("R1", "R3", "T0", "A")] + numerics_args()
     if config["steady"]["tf"] is not None:
         args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
-    bump = rs.steady_bump(wildcards.A, config["steady"]["bump"])
+    bump = rs.steady_bump(spec["A"], config["steady"]["bump"])
     if bump:
         args.append(f"--bump {rs.fmt(bump)}")
     return " ".join(args)
@@ -243,13 +258,17 @@ def tack_args(spec):
         f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}"] + numerics_args())
 
 
-def batch_commands(runs):
+def batch_commands(runs, kind="tack"):
     """params of a bundle rule: its runs as the arguments of `python -m solver batch`. A
     function of input and output, which Snakemake does not record: a bundle that gains or
     loses runs does not rerun its finished ones (a run's path names all its parameters)."""
     def commands(wildcards, input, output):
-        return " ".join(shlex.quote(f"tack --initial {shlex.quote(input.initial)} {tack_args(s)} "
-                                    f"-o {shlex.quote(out)}") for s, out in zip(runs, output))
+        if kind == "steady":
+            flags = [steady_args(s) for s in runs]
+        else:
+            flags = [f"--initial {shlex.quote(input.initial)} {tack_args(s)}" for s in runs]
+        return " ".join(shlex.quote(f"{kind} {f} -o {shlex.quote(out)}")
+                        for f, out in zip(flags, output))
     return commands
 
 

@@ -20,6 +20,9 @@ rule runs_table:
         f"{LOGS}/tables/runs.log",
     benchmark:
         f"{BENCH}/tables/runs.tsv"
+    # it waits for every tack and the figures wait for it: summarise the files side by side
+    # (Snakemake gives a job at most --cores threads)
+    threads: 8
     params:
         sets=set_memberships([tack_path(s) for s in SET_RUNS]),
     conda:

@@ -5,14 +5,6 @@
 # (most of the quick preset's) are bundled the same way, apart from the set runs. tack_run
 # makes the rest (a bundle's lone run, and every run with `bundle: 1`).
 
-#: Tack runs of the figures and movies the preset draws that are not set runs, in the spec's
-#: order (a movie draws the first run of its panel).
-_set_paths = {tack_path(s) for s in SET_RUNS}
-_drawn = ([r for f in FIGS for runs in FIG_SPEC[f]["specs"].values() for r in runs]
-          + [FIG_SPEC["movies"]["specs"][name][0] for name in MOVIES])
-FIGURE_ONLY_RUNS = [s for s in rs.unique(rs.tack_spec(r) for r in _drawn if r.get("kind") == "tack")
-                    if tack_path(s) not in _set_paths]
-
 #: Bundles {name: runs}; runs of one initial shape each, so a bundle has one input.
 TACK_BUNDLES = {}
 if config["bundle"] > 1:

@@ -4,4 +4,5 @@ from _log import logged
 with logged(snakemake.log[0]):
     from solver.tables import write_runs_table
 
-    write_runs_table(list(snakemake.input), snakemake.output[0], sets=dict(snakemake.params.sets))
+    write_runs_table(list(snakemake.input), snakemake.output[0], sets=dict(snakemake.params.sets),
+                     processes=snakemake.threads)
