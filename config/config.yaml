@@ -108,7 +108,7 @@ figures:
   max_movies: null            # null = every movie of the spec
 
 threads: 1                    # per solver run job (Snakemake sets OMP/MKL/OPENBLAS_NUM_THREADS)
-bundle: 6                     # set runs per job (python -m solver batch); 1 = one job per run
+bundle: 6                     # set runs, and steady shapes, per job (python -m solver batch); 1 = one job per run
 
 # Resources of the run jobs, the one place they are set (config/README.md#resources).
 resources:                    # measured: ~220 MB and 10 s - 2 min per paper-resolution run

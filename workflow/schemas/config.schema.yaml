@@ -213,7 +213,8 @@ properties:
     default: 6
     description: >
       most tack runs of the sweep, overshoot and slack sets per job, run one after another
-      by `python -m solver batch` (runs of one initial shape per job); 1 = one job per run
+      by `python -m solver batch` (runs of one initial shape per job), and most steady
+      shapes per job; 1 = one job per run
   resources:
     type: object
     additionalProperties: false
