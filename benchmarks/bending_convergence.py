@@ -4,7 +4,7 @@ Four runs that stop at the default (R2 = 0): fig. 7(c)'s, fig. 9(d)'s R1 = 100 r
 of the sweep (a leading-edge and a trailing-edge fold). Each runs with R2 from its own steady
 shape (computed with the same R2) to t_f = 500, at the base setting (R2, m = 49, default
 numerics) and with one thing changed: R2 halved, R2 doubled, the local error tolerance rtol
-divided by 3 (smaller steps), and m = 97 (--m97; up to an hour a run on one core). Prints
+divided by 3 (smaller steps), and m = 97 (--m97; a few minutes a run on one core). Prints
 status, y_dist, the flip class, t1 and the lift at t_f of each, then the spread of y_dist and
 of the lift over the R2 variations, over the step variation and over m. Result files go to
 FOLDER and are reused when present.
