@@ -33,6 +33,13 @@ def build(results):
     return proc.returncode, proc.stdout + proc.stderr
 
 
+def _default_sigint():
+    # A suite started in the background of a non-interactive shell ignores SIGINT, and a
+    # child inherits that (Python then installs no KeyboardInterrupt handler): the build
+    # must see Ctrl-C as a terminal would deliver it.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def interrupted_build(results, sig, group=True):
     """Start the build in its own process group and send `sig`, while the first tack job
     runs, to the whole group (Ctrl-C in a terminal) or to Snakemake alone (`timeout`,
@@ -40,7 +47,7 @@ def interrupted_build(results, sig, group=True):
     log = results.parent / f"{results.name}.log"
     with open(log, "w") as fh:
         proc = subprocess.Popen(command(results), cwd=REPO, stdout=fh, stderr=subprocess.STDOUT,
-                                start_new_session=True)
+                                start_new_session=True, preexec_fn=_default_sigint)
         try:
             deadline = time.monotonic() + 300
             while "rule tack_bundle" not in log.read_text():
