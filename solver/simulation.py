@@ -64,8 +64,9 @@ class PhysicsFailure(Exception):
 
 
 class SolveStatus(IntEnum):
-    """Outcome of a step's solve: converged or not, as `membrane.newton` reports it, and what
-    the step finds besides (a singular or non-finite system, a runaway state)."""
+    """Outcome of a step's solve. CONVERGED and NOT_CONVERGED are `membrane.newton`'s status
+    codes; SINGULAR (a singular or non-finite linear system) and RUNAWAY (a non-finite or
+    runaway stretch) are what `Simulation.attempt` finds around the solve."""
     CONVERGED = 0
     NOT_CONVERGED = 1
     SINGULAR = 2
@@ -85,9 +86,10 @@ _STATUS_TEXT = {SolveStatus.CONVERGED: "converged",
 @dataclass(slots=True)
 class Attempt:
     """One tried step (`Simulation.attempt`): its size, end time and trailing edge, the
-    outcome of its solve, its local error estimate (None unless the solve converged and an
-    estimate was asked for), and what `Simulation.commit` needs to take it. Valid until the
-    next attempt: the solved state lives in the simulation's work arrays and trial buffers."""
+    outcome of its solve, its scaled local error estimate (None for a failed solve, and for
+    fixed steps, which take none), and what `Simulation.commit` needs to take it. Valid until
+    the next attempt: the solved state lives in the simulation's work arrays and trial
+    buffers."""
     h: float
     t1: float
     zte: complex

@@ -143,11 +143,11 @@ def build_runs_table(paths, sets=None, summarize=summarize_file, processes=1):
     return df.sort_values(list(TACK_KEYS), kind="stable", ignore_index=True)
 
 
-def build_steady_table(paths, sets=None, summarize=summarize_file, processes=1):
+def build_steady_table(paths, sets=None, summarize=summarize_file):
     """DataFrame with one row per steady result file (columns STEADY_COLUMNS), sorted by parameters."""
     sets = sets or {}
     rows = []
-    for p, summary in _summaries(paths, "steady", summarize, processes):
+    for p, summary in _summaries(paths, "steady", summarize):
         rows.append(row(summary, p, STEADY_PARAMS, STEADY_RESULTS, sets.get(str(p), "")))
     df = typed(pd.DataFrame(rows, columns=list(STEADY_COLUMNS)))
     return df.sort_values(["R3", "A", "T0", "R1"], kind="stable", ignore_index=True)
@@ -171,6 +171,6 @@ def write_runs_table(paths, out_csv, sets=None, summarize=summarize_file, proces
     return _write(build_runs_table(paths, sets, summarize, processes), out_csv)
 
 
-def write_steady_table(paths, out_csv, sets=None, summarize=summarize_file, processes=1):
+def write_steady_table(paths, out_csv, sets=None, summarize=summarize_file):
     """Write steady.csv and steady.parquet beside it (atomically); return the DataFrame."""
-    return _write(build_steady_table(paths, sets, summarize, processes), out_csv)
+    return _write(build_steady_table(paths, sets, summarize), out_csv)

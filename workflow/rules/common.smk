@@ -237,9 +237,10 @@ def numerics_args():
 
 def steady_args(spec):
     """Flags of one steady run besides -o; spec: a run dict or steady_run's wildcards."""
+    keys = ("R1",) + rs.STEADY_KEYS
     if not isinstance(spec, dict):
-        spec = {k: getattr(spec, k) for k in ("R1", "R3", "T0", "A")}
-    args = [f"--{k} {rs.fmt(spec[k])}" for k in ("R1", "R3", "T0", "A")] + numerics_args()
+        spec = {k: getattr(spec, k) for k in keys}
+    args = [f"--{k} {rs.fmt(spec[k])}" for k in keys] + numerics_args()
     if config["steady"]["tf"] is not None:
         args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
     bump = rs.steady_bump(spec["A"], config["steady"]["bump"])
