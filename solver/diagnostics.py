@@ -494,12 +494,13 @@ def failure_mechanism(series, alpha, reason="", window=FAILURE_WINDOW):
 def contact_summary(series):
     """Extremes over the saved steps of the free-sheet proximity and fold records
     (docs/hdf5.md): prox_min (smallest distance of the free sheet to the membrane away from
-    the trailing edge; None if no element ever came beside it), tension_min, turn_max.
-    None for files without these records."""
+    the trailing edge; None if no element ever came beside it), tension_min, turn_max,
+    self_gap_min (0: the membrane crossed itself). None for files without these records."""
     out = {}
     for key, name, fn in (("prox_min", "prox_dist", np.nanmin),
                           ("tension_min", "tension_min", np.nanmin),
-                          ("turn_max", "turn_max", np.nanmax)):
+                          ("turn_max", "turn_max", np.nanmax),
+                          ("self_gap_min", "self_gap", np.nanmin)):
         v = np.asarray(series.get(name, np.zeros(0)), dtype=float)
         out[key] = plain(float(fn(v))) if v.size and np.isfinite(v).any() else None
     return out
@@ -507,7 +508,7 @@ def contact_summary(series):
 
 #: The series `summarize` reads (besides t): what a table needs to load of a file.
 SUMMARY_SERIES = ("x", "y", "lift", "drag", "lift_noLES", "drag_noLES", "prox_dist",
-                  "tension_min", "turn_max")
+                  "tension_min", "turn_max", "self_gap")
 
 
 def summarize(result):

@@ -44,6 +44,8 @@ LABELS = {
     "tension_min": ("rho_f U^2 L", "smallest tension T0 + R3 (ds/dalpha - 1)"),
     "turn_max": ("rad", "largest turning angle between adjacent panels"),
     "turn_alpha": (ONE, "alpha of the node of the largest turn"),
+    "self_gap": (ONE, "smallest distance between two panels sharing no node, in panel lengths"),
+    "self_gap_alpha": (ONE, "alpha of the middle of the first of those panels"),
     "wake_snapshots/t": (TIME, "time of the free-sheet snapshot"),
     "wake_snapshots/count": (ONE, "free-sheet elements in the snapshot"),
     "wake_snapshots/x": (L, "free-sheet element position, x, snapshot after snapshot"),

@@ -26,7 +26,7 @@ SCHEMA_VERSION = 2   # 2: dimension scales, units and long names (docs/hdf5.md)
 SERIES_1D = ("t", "lift", "drag", "lift_noLES", "drag_noLES", "theta", "chord",
              "gamma_bound", "wall_time", "n_wake", "steps_per_save", "h_min", "h_max",
              "n_absorbed", "prox_dist", "prox_alpha", "prox_t_shed", "prox_radius",
-             "tension_min", "turn_max", "turn_alpha")
+             "tension_min", "turn_max", "turn_alpha", "self_gap", "self_gap_alpha")
 SERIES_2D = ("x", "y", "p", "gamma")
 
 

@@ -22,8 +22,8 @@ from . import chebyshev as ch
 from ._jit import jit
 from .bound_sheet import free_sheet_velocities
 from .forces import forces
-from .membrane import (FreeSheet, History, evaluate, fold_record, make_work, membrane_phys, newton,
-                       operators, rest_history)
+from .membrane import (FreeSheet, History, crosses_itself, evaluate, fold_record, make_work,
+                       membrane_phys, newton, operators, rest_history, self_gap)
 from .wake import (absorbed_elements, absorbed_history_offset, advect, blob_radii, coarsen,
                    nearest_beside, wake_velocity_at)
 
@@ -60,17 +60,20 @@ JACOBIAN_A0_CHANGE = 0.5
 
 
 class PhysicsFailure(Exception):
-    """The solve cannot proceed (Newton divergence, non-finite values, runaway stretch)."""
+    """The solve cannot proceed (Newton divergence, non-finite values, runaway stretch, a
+    membrane that passes through itself)."""
 
 
 class SolveStatus(IntEnum):
     """Outcome of a step's solve. CONVERGED and NOT_CONVERGED are `membrane.newton`'s status
-    codes; SINGULAR (a singular or non-finite linear system) and RUNAWAY (a non-finite or
-    runaway stretch) are what `Simulation.attempt` finds around the solve."""
+    codes; SINGULAR (a singular or non-finite linear system), RUNAWAY (a non-finite or
+    runaway stretch) and CROSSED (the solved membrane passes through itself,
+    `membrane.crosses_itself`) are what `Simulation.attempt` finds around the solve."""
     CONVERGED = 0
     NOT_CONVERGED = 1
     SINGULAR = 2
     RUNAWAY = 3
+    CROSSED = 4
 
     @property
     def text(self):
@@ -80,7 +83,8 @@ class SolveStatus(IntEnum):
 _STATUS_TEXT = {SolveStatus.CONVERGED: "converged",
                 SolveStatus.NOT_CONVERGED: "Newton did not converge",
                 SolveStatus.SINGULAR: "singular or non-finite linear system",
-                SolveStatus.RUNAWAY: "runaway stretch or non-finite state"}
+                SolveStatus.RUNAWAY: "runaway stretch or non-finite state",
+                SolveStatus.CROSSED: "the membrane crosses itself"}
 
 
 @dataclass(slots=True)
@@ -444,6 +448,8 @@ class Simulation:
             Zm, zte, hist, self._free_sheet(h, zw, gw, d2w), a0)
         if status == 0 and runaway(work.sa, MAX_STRETCH):
             status = SolveStatus.RUNAWAY
+        elif status == 0 and crosses_itself(work.Z):
+            status = SolveStatus.CROSSED
         status = SolveStatus(status)
         err = None
         if estimate and status == SolveStatus.CONVERGED:
@@ -614,9 +620,15 @@ class Simulation:
         """How close the membrane is to folding: the smallest tension T0 + R3 (ds/dalpha - 1)
         (negative: compressed, which a membrane without bending rigidity cannot sustain) and
         the largest turning angle between adjacent panels of the node polyline, with the
-        alpha of its node (pi: the membrane folds back on itself between two nodes)."""
+        alpha of its node (pi: the membrane folds back on itself between two nodes), and how
+        close the polyline comes to itself (`membrane.self_gap`, in panel lengths) with the
+        alpha of the first of the two panels."""
         tmin, turn, j = fold_record(self.Z1, self.acc_sa, self.T0, self.R3)
-        return dict(tension_min=float(tmin), turn_max=float(turn), turn_alpha=float(self.alpha[j]))
+        gap, i, _ = self_gap(self.Z1)
+        return dict(tension_min=float(tmin), turn_max=float(turn), turn_alpha=float(self.alpha[j]),
+                    self_gap=float(gap),
+                    self_gap_alpha=float(0.5 * (self.alpha[i] + self.alpha[i + 1])) if i >= 0
+                    else np.nan)
 
     def frame(self):
         """Diagnostics of the current state (one saved row)."""

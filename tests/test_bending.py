@@ -56,8 +56,9 @@ def test_a_circle_arc_carries_a_constant_moment_and_no_shear():
 @pytest.mark.slow
 def test_a_heavy_membrane_that_folds_without_bending_rigidity_runs_on_with_it():
     """A sweep run of the paper preset (R1 = 100, R3 = 10, T0 = 0.1, A = 5 deg, tack time 10,
-    xi = 0.2) that folds at its leading edge without bending rigidity, compressed there
-    (docs/failures.md), runs on with R2 = 1e-4, its total circulation zero to round-off."""
+    xi = 0.2) that folds at its leading edge without bending rigidity, compressed there,
+    until the membrane passes through itself (docs/failures.md), runs on with R2 = 1e-4,
+    its total circulation zero to round-off."""
     runs = {}
     for R2 in (0.0, 1e-4):
         num = Numerics(R2=R2)
@@ -68,6 +69,10 @@ def test_a_heavy_membrane_that_folds_without_bending_rigidity_runs_on_with_it():
     assert folded.attrs["status"] == "failed" and folded.attrs["t_reached"] < 16.0
     assert folded.attrs["failure_mechanism"] == "fold, leading edge"
     assert np.nanmin(folded.series["tension_min"]) < 0.0
+    # it stops because its leading edge passes through itself, just after the last saved step
+    assert folded.attrs["status_reason"].startswith("the membrane crosses itself")
+    assert 0.0 < folded.series["self_gap"][-1] < 1e-3
+    assert np.nanmin(bent.series["self_gap"]) > 0.1
     assert bent.attrs["status"] == "completed" and bent.attrs["t_reached"] == 16.0
     kelvin = bent.series["gamma_bound"][-1] + bent.wake["gamma"].sum()
     assert abs(kelvin) < 1e-10 * np.abs(bent.series["gamma_bound"]).max()

@@ -7,11 +7,13 @@ import numpy as np
 import pytest
 
 from solver.api import simulate_steady
+from solver import simulation
 from solver.diagnostics import FOLD_TURN, failure_mechanism
 from solver.kinematics import Tack
+from solver.membrane import crosses_itself, self_gap
 from solver.numerics import Numerics
-from solver.simulation import PhysicsFailure, Simulation
-from solver.stepsize import advance
+from solver.simulation import PhysicsFailure, Simulation, SolveStatus
+from solver.stepsize import FixedSteps, Stepper, advance
 
 NUM = Numerics(m=17, dt=0.02, save_dt=0.2, fixed_step=True)
 
@@ -62,10 +64,50 @@ def test_proximity_record_names_the_planted_element(steady_shape):
 def test_fold_record_of_a_kinked_polyline(steady_shape):
     sim = _sim(steady_shape, NUM)
     f = sim.fold()
-    assert f["turn_max"] < 0.5 and f["tension_min"] > 0
+    assert f["turn_max"] < 0.5 and f["tension_min"] > 0 and f["self_gap"] > 0.5
     sim.Z1[5] = sim.Z1[4] + 2.0 * (sim.Z1[4] - sim.Z1[5])   # node 5 folded back past node 4
     f = sim.fold()
     assert f["turn_max"] > FOLD_TURN and f["turn_alpha"] in (sim.alpha[4], sim.alpha[5])
+    assert f["self_gap"] == 0.0 and -1.0 < f["self_gap_alpha"] < sim.alpha[5]
+
+
+def _zigzag(d):
+    """A hairpin: along the x axis from 0 to 3, back at height d from 3 to 0 (panels of
+    length 1, the turn panel of length d)."""
+    return np.array([0, 1, 2, 3, 3 + 1j * d, 2 + 1j * d, 1 + 1j * d, 0 + 1j * d])
+
+
+@pytest.mark.parametrize("d", [0.05, 0.3, 0.9])
+def test_self_gap_of_a_hairpin_is_its_width_over_the_turn_panel(d):
+    """The two legs are d apart and their panels are of length 1; the turn panel is 1
+    away from the leg panels it shares no node with, over its own length d."""
+    gap, i, j = self_gap(_zigzag(d))
+    assert abs(gap - d) < 1e-14 and j - i >= 2
+    assert not crosses_itself(_zigzag(d))
+
+
+def test_self_gap_is_zero_and_crosses_itself_when_panels_meet():
+    Z = _zigzag(0.3)
+    Z[-1] = 0.5 - 0.2j                 # the last panel passes through the first
+    assert crosses_itself(Z) and self_gap(Z)[:2] == (0.0, 0)
+    Z = np.linspace(-1, 1, 9) + 0j     # straight: nothing but adjacent panels meet
+    assert not crosses_itself(Z) and self_gap(Z)[0] == pytest.approx(1.0)
+    assert self_gap(Z[:3])[0] == np.inf and not crosses_itself(Z[:3])
+
+
+def test_a_step_whose_membrane_crosses_itself_is_not_taken(steady_shape, monkeypatch):
+    """A solved attempt whose membrane passes through itself is rejected like a failed
+    solve, and a run that cannot step past it ends naming it."""
+    sim = _sim(steady_shape, NUM)
+    advance(sim, NUM.dt)
+    monkeypatch.setattr(simulation, "crosses_itself", lambda Z: True)
+    att = sim.attempt(NUM.dt)
+    assert att.status == SolveStatus.CROSSED and not att.solved
+    assert att.message.startswith("the membrane crosses itself at t = ")
+    sim.reject(att)
+    t = sim.t
+    h, why = Stepper(sim, FixedSteps(NUM.dt, max_halvings=2)).step(t + NUM.dt)
+    assert h is None and why.startswith("the membrane crosses itself") and sim.t == t
 
 
 @pytest.mark.parametrize("G, side", [(0.5, 1), (-0.5, -1), (2.0, 1)])

@@ -26,7 +26,7 @@ TACK_PARAMS = TACK_KEYS + ("t_i", "t_f", "m", "dt", "delta", "save_dt")
 TACK_RESULTS = ("status", "status_reason", "t_reached", "y_defl", "y_dist", "t1", "t2", "t3",
                 "flip", "oscillation", "oscillating", "lift", "drag", "lift_noLES", "drag_noLES",
                 "kappa_bar", "prox_min", "n_absorbed", "tension_min", "turn_max",
-                "failure_mechanism", "failure_t")
+                "self_gap_min", "failure_mechanism", "failure_t")
 #: Parameter and result columns of steady.csv.
 STEADY_PARAMS = ("R1", "R3", "T0", "A", "eta", "t_f", "m", "dt", "delta")
 STEADY_RESULTS = ("status", "status_reason", "t_reached", "steady_converged", "y_defl",
