@@ -3,11 +3,12 @@
 Four runs that stop at the default (R2 = 0): fig. 7(c)'s, fig. 9(d)'s R1 = 100 run, and two
 of the sweep (a leading-edge and a trailing-edge fold). Each runs with R2 from its own steady
 shape (computed with the same R2) to t_f = 500, at the base setting (R2, m = 49, default
-numerics) and with one thing changed: R2 halved, R2 doubled, the local error tolerance rtol
-divided by 3 (smaller steps), and m = 97 (--m97; a few minutes a run on one core). Prints
-status, y_dist, the flip class, t1 and the lift at t_f of each, then the spread of y_dist and
-of the lift over the R2 variations, over the step variation and over m. Result files go to
-FOLDER and are reused when present.
+numerics) and with one thing changed: R2 halved, R2 doubled, smaller steps (the local error
+tolerance rtol divided by 3, and rtol and atol divided by 10, which for the O(h^3) local
+error of BDF2 is about half the step), and m = 97 (--m97; a few minutes a run on one
+core). Prints status, y_dist, the flip class, t1 and the lift at t_f of each, then the
+spread of y_dist and of the lift over the R2 variations, over the step variations and over
+m. Result files go to FOLDER and are reused when present.
 
     python benchmarks/bending_convergence.py [--R2 1e-4] [--m97] [--folder bending_runs] [--doc FILE]
 """
@@ -29,7 +30,7 @@ RUNS = {
     "sweep, leading-edge fold": dict(R1=100.0, R3=10.0, T0=0.01, A=5.0, tack_time=10.0, xi=0.2),
     "sweep, trailing-edge fold": dict(R1=10.0, R3=100.0, T0=0.1, A=20.0, tack_time=10.0, xi=0.2),
 }
-BASE_RTOL = Numerics().rtol
+BASE_RTOL, BASE_ATOL = Numerics().rtol, Numerics().atol
 
 
 def variations(R2, m97):
@@ -37,13 +38,22 @@ def variations(R2, m97):
     out = [("base", "base", dict(m=49, R2=R2)),
            ("R2 / 2", "R2", dict(m=49, R2=R2 / 2)),
            ("R2 x 2", "R2", dict(m=49, R2=R2 * 2)),
-           ("rtol / 3", "step", dict(m=49, R2=R2, rtol=BASE_RTOL / 3))]
+           ("rtol / 3", "step", dict(m=49, R2=R2, rtol=BASE_RTOL / 3)),
+           ("tolerances / 10", "step", dict(m=49, R2=R2, rtol=BASE_RTOL / 10,
+                                            atol=BASE_ATOL / 10))]
     if m97:
         out.append(("m = 97", "m", dict(m=97, R2=R2)))
     return out
 
 
+#: Tack settings a run may name besides R1, R3, T0, A, tack_time, xi (simulate_tack's names).
+TACK_OPTIONS = ("sigma", "chord", "t_i", "tf")
+
+
 def result(folder, run, settings):
+    """The result of `run` (a dict of R1, R3, T0, A, tack_time, xi and any TACK_OPTIONS)
+    with the Numerics `settings`, from its steady shape: read from FOLDER when computed
+    before, else computed and written there."""
     num = Numerics(**settings)
     # the tolerances are named even when they are the defaults, which have changed before
     named = {**run, **settings, "rtol": num.rtol, "atol": num.atol}
@@ -52,7 +62,7 @@ def result(folder, run, settings):
     if not path.exists():
         steady = simulate_steady(run["R3"], run["T0"], run["A"], numerics=num, progress=False)
         res = simulate_tack(steady, run["R1"], run["tack_time"], xi=run["xi"], numerics=num,
-                            progress=False)
+                            progress=False, **{k: run[k] for k in TACK_OPTIONS if k in run})
         path.parent.mkdir(parents=True, exist_ok=True)
         write_result(path, res)
     return load(path)

@@ -7,7 +7,10 @@ RESULTS are results folders (default: results/, the paper preset); every tack fi
 them (runs/**/*.h5) is read, and each failed one is listed with its failure time and reason,
 and, over the last `--window` time units before it stopped: the smallest distance of the
 free sheet to the membrane away from the trailing edge (prox), the largest turning angle
-between adjacent membrane panels (turn, pi = folded back) and the smallest tension.
+between adjacent membrane panels (turn, pi = folded back), the smallest tension and the
+smallest distance of the membrane to itself in panel lengths (self gap; files written
+before the record have none). A run whose membrane passes through itself stops with the
+reason "the membrane crosses itself".
 
 The mechanism is the first of these events in that window
 (`solver.diagnostics.failure_mechanism`): a fold of the membrane between two adjacent
@@ -43,7 +46,7 @@ def classify(res, window):
     t = S["t"]
     sel = np.flatnonzero(t >= t[-1] - window)
     rec = dict(prox=np.nan, prox_alpha=np.nan, turn=np.nan, turn_alpha=np.nan,
-               tension=np.nan)
+               tension=np.nan, gap=np.nan)
     mech, t_ev = failure_mechanism(S, res.alpha, str(res.attrs.get("status_reason", "")),
                                    window)
     if not mech:
@@ -54,6 +57,8 @@ def classify(res, window):
     k = sel[np.argmax(S["turn_max"][sel])]
     rec.update(turn=float(S["turn_max"][k]), turn_alpha=float(S["turn_alpha"][k]),
                tension=float(np.min(S["tension_min"][sel])))
+    if "self_gap" in S:
+        rec.update(gap=float(np.min(S["self_gap"][sel])))
     return mech, t_ev, rec
 
 
@@ -115,8 +120,8 @@ def compare(settings):
 
 def table(rows):
     head = ("| R1 | R3 | T0 | A | tack time | xi | stops at | mechanism (at t) | prox (alpha) | "
-            "turn (alpha) | T_min | reason |")
-    lines = [head, "|" + "---|" * 12]
+            "turn (alpha) | T_min | self gap | reason |")
+    lines = [head, "|" + "---|" * 13]
     for path, res, mech, t_ev, rec in rows:
         a = res.attrs
         reason = str(a.get("status_reason", "")).split(" at t =")[0]
@@ -124,7 +129,7 @@ def table(rows):
             f"| {a['R1']:g} | {a['R3']:g} | {a['T0']:g} | {a['A']:g} | {a['tack_time']:g} | "
             f"{a['xi']:g} | {a['t_reached']:.2f} | {mech} ({t_ev:.2f}) | "
             f"{rec['prox']:.2g} ({rec['prox_alpha']:.3f}) | {rec['turn']:.2f} "
-            f"({rec['turn_alpha']:.3f}) | {rec['tension']:.2g} | {reason} |")
+            f"({rec['turn_alpha']:.3f}) | {rec['tension']:.2g} | {rec['gap']:.2g} | {reason} |")
     return "\n".join(lines)
 
 
@@ -163,6 +168,8 @@ def figure(rows, path, per_class=2):
         a1.plot(t[sel], S["turn_max"][sel], label="turn_max (rad)")
         a1.plot(t[sel], S["tension_min"][sel], label="tension_min")
         a1.plot(t[sel], 10 * S["prox_dist"][sel], label="10 x prox_dist")
+        if "self_gap" in S:
+            a1.plot(t[sel], S["self_gap"][sel], label="self_gap (panels)")
         a1.axhline(FOLD_TURN, color="k", lw=0.5, ls=":")
         a1.axhline(0, color="k", lw=0.5)
         a1.set_ylim(-5, 5)

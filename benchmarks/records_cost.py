@@ -4,8 +4,9 @@
 
 A tack (R1 = 1, R3 = 10, T0 = 1, A = 10, tack time 10) is run to t = 30 at the default;
 then one step (from the same state each time), the proximity and fold records of a saved
-frame, a free-sheet snapshot and the absorption check of a step are timed. Prints
-microseconds per call.
+frame (the fold record includes the membrane's distance to itself), a free-sheet snapshot,
+the self-crossing check of every step and the absorption check of a step are timed.
+Prints microseconds per call.
 """
 import argparse
 import sys
@@ -18,6 +19,7 @@ from _machine import machine, write_block  # noqa: E402
 
 from solver.api import STARTING_VORTEX_DISTANCE, initial_state, simulate_steady  # noqa: E402
 from solver.kinematics import Tack  # noqa: E402
+from solver.membrane import crosses_itself  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
 from solver.runner import run, wake_snapshot  # noqa: E402
 from solver.simulation import Simulation  # noqa: E402
@@ -52,7 +54,8 @@ def main(argv=None):
             f"one time step (with a state reset): {per_call(step, 100):8.0f} us",
             f"proximity record (per saved frame): {per_call(sim.proximity, 300):8.0f} us",
             f"fold record (per saved frame):      {per_call(sim.fold, 300):8.0f} us",
-            f"free-sheet snapshot:                {per_call(lambda: wake_snapshot(sim), 300):8.1f} us"]
+            f"free-sheet snapshot:                {per_call(lambda: wake_snapshot(sim), 300):8.1f} us",
+            f"self-crossing check (per step):     {per_call(lambda: crosses_itself(sim.Z1), 3000):8.1f} us"]
     sim.num = replace(num, absorb=0.5)
     rows.append(f"absorption check (per step, absorb > 0): "
                 f"{per_call(lambda: sim._absorb(sim.Z1), 300):4.0f} us")

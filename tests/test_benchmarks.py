@@ -7,6 +7,7 @@ from pathlib import Path
 
 import h5py
 import numpy as np
+import pandas as pd
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -78,3 +79,23 @@ def test_pipeline_table_by_kind_with_overhead_and_compilation(tmp_path):
     # outside the loop: 20, 20 s for the first two jobs, 1 s for the later ones
     comp = [r for r in rows if r.startswith("| numba compilation")]
     assert len(comp) == 1 and "(estimate, in the first 2 jobs' walls) | - | - | 38 s |" in comp[0]
+
+
+def test_bending_ladder_reruns_each_failure_once_and_counts_against_the_reference(tmp_path):
+    bl = _benchmark("bending_ladder")
+    keys = dict(sigma=0.0, chord=2.0, t_i=5.0, t_f=500.0)
+    fig7c = dict(bl.RUNS["fig. 7(c)"], status="failed", **keys)
+    other = dict(R1=10.0, R3=10.0, T0=0.1, A=20.0, tack_time=10.0, xi=0.2, status="failed",
+                 **dict(keys, chord=1.9))
+    done = dict(other, xi=0.0, status="completed")
+    csv = tmp_path / "runs.csv"
+    pd.DataFrame([fig7c, other, done]).to_csv(csv, index=False)
+    runs = bl.failed_runs(csv)
+    # the two figure runs first, fig. 7(c)'s not twice; the slack chord is kept
+    assert runs[:2] == [bl.RUNS[n] for n in bl.FIGURE_RUNS] and len(runs) == 3
+    assert runs[2]["chord"] == 1.9 and runs[2]["tf"] == 500.0
+    ok, bad = dict(status="completed", flip="flipped"), dict(status="failed", flip="indeterminate")
+    outcomes = {1e-4: [ok, ok, bad], 5e-5: [ok, bad, ok]}
+    text = bl.table(runs, outcomes, 1e-4)
+    assert "| 0.0001 | 2 of 3 | 0 | 0 | 0 of 2 |" in text
+    assert "| 5e-05 | 2 of 3 | 1 | 1 | 0 of 1 |" in text

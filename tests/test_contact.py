@@ -194,3 +194,19 @@ def test_the_reason_of_a_failed_run_names_the_event_before_it():
         "Newton did not converge")                      # nothing recorded: the reason alone
     done = _failure("completed", "", S, a)
     assert done["status_reason"] == "" and done["failure_mechanism"] == ""
+
+
+def test_the_crossing_check_changes_nothing_where_the_membrane_stays_clear(steady_shape,
+                                                                          monkeypatch):
+    """A tack whose membrane stays clear of itself is bitwise the same with the check and
+    with a check that never finds a crossing."""
+    runs = []
+    for check in (simulation.crosses_itself, lambda Z: False):
+        monkeypatch.setattr(simulation, "crosses_itself", check)
+        sim = _sim(steady_shape, NUM, t_i=0.5)
+        for _ in range(150):
+            advance(sim, NUM.dt)
+        assert sim.fold()["self_gap"] > 0.5
+        runs.append((sim.Z1.copy(), sim.q.copy(), sim.zw[:sim.nw].copy(), sim.gw[:sim.nw].copy()))
+    for a, b in zip(*runs):
+        assert np.array_equal(a, b)
