@@ -434,6 +434,15 @@ def crosses_itself(Z):
     """Whether two panels of the node polyline Z that share no node meet: the membrane has
     passed through itself, which a membrane without contact forces cannot describe."""
     m = Z.size
+    # a polyline that advances along its chord at every node is a graph over the chord,
+    # and a graph cannot meet itself: the usual case costs O(m)
+    u = Z[m - 1] - Z[0]
+    for k in range(m - 1):
+        dz = Z[k + 1] - Z[k]
+        if dz.real * u.real + dz.imag * u.imag <= 0.0:
+            break
+    else:
+        return False
     for i in range(m - 3):
         for j in range(i + 2, m - 1):
             if not _apart(Z[i], Z[i + 1], Z[j], Z[j + 1], 0.0) and _panels_cross(
@@ -454,9 +463,9 @@ def self_gap(Z):
         la = abs(b - a)
         for j in range(i + 2, m - 1):
             c, d = Z[j], Z[j + 1]
+            if best < np.inf and _apart(a, b, c, d, best * la):
+                continue       # farther apart than best * la >= best * h: cannot improve it
             h = min(la, abs(d - c))
-            if best < np.inf and _apart(a, b, c, d, best * h):
-                continue       # farther apart than best * h: cannot improve it
             if _panels_cross(a, b, c, d):
                 return 0.0, i, j
             g = min(min(_point_segment(a, c, d), _point_segment(b, c, d)),
