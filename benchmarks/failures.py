@@ -15,7 +15,8 @@ reason "the membrane crosses itself".
 The mechanism is the first of these events in that window
 (`solver.diagnostics.failure_mechanism`): a fold of the membrane between two adjacent
 panels at the leading edge, the trailing edge or inside, or free-sheet contact (an element
-closer than half the nearest panel's length); else runaway stretch or unclassified.
+closer than half the nearest panel's length); else self-crossing or runaway stretch when
+that is the solver's reason, or unclassified.
 With --figure, the membrane's last shapes and the three records of the first few failures
 of each mechanism are drawn.
 
@@ -34,8 +35,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
 
-from solver.diagnostics import (FAILURE_WINDOW, FOLD_TURN, failure_mechanism,  # noqa: E402
-                                summarize)
+from solver.diagnostics import (CROSSED_REASON, FAILURE_WINDOW, FOLD_TURN,  # noqa: E402
+                                failure_mechanism, summarize)
 from solver.io import ResultFileError, load, wake_at  # noqa: E402
 from solver.ranges import TACK_KEYS  # noqa: E402
 
@@ -155,15 +156,27 @@ def figure(rows, path, per_class=2):
             w = wake_at(res, -1)
             a0.scatter(w["x"], w["y"], s=4, c=np.sign(w["gamma"]), cmap="coolwarm",
                        vmin=-1, vmax=1, lw=0, label=f"free sheet, t = {w['t']:.2f}")
+        crossed = str(a.get("status_reason", "")).startswith(CROSSED_REASON)
         edge = rec["prox_alpha"] if mech == "sheet contact" else rec["turn_alpha"]
+        if crossed and "self_gap_alpha" in S:
+            edge = S["self_gap_alpha"][-1]      # where the membrane meets itself
         j = int(np.argmin(np.abs(res.alpha - edge))) if np.isfinite(edge) else 0
         xc, yc = S["x"][-1][j], S["y"][-1][j]
-        a0.set_xlim(xc - 0.25, xc + 0.25)
-        a0.set_ylim(yc - 0.2, yc + 0.2)
+        half = 0.25
+        if crossed:        # close in on the crossing: 15 panels of the membrane there
+            k = min(j, res.alpha.size - 2)
+            half = min(half, max(0.03, 15 * np.hypot(S["x"][-1][k + 1] - S["x"][-1][k],
+                                                      S["y"][-1][k + 1] - S["y"][-1][k])))
+            a0.plot(xc, yc, "o", mfc="none", mec="r", ms=12,
+                    label=f"crosses itself, t = {t[-1]:.2f}")
+        a0.set_xlim(xc - half, xc + half)
+        a0.set_ylim(yc - 0.8 * half, yc + 0.8 * half)
         a0.set_aspect("equal")
         a0.legend(fontsize=7, loc="best")
         a0.set_title(f"R1={a['R1']:g} R3={a['R3']:g} T0={a['T0']:g} A={a['A']:g} "
-                     f"xi={a['xi']:g}: {mech}", fontsize=8)
+                     f"xi={a['xi']:g}: {mech}" + (", then crosses itself"
+                                                  if crossed and mech != "self-crossing" else ""),
+                     fontsize=8)
         sel = t >= t[-1] - 5
         a1.plot(t[sel], S["turn_max"][sel], label="turn_max (rad)")
         a1.plot(t[sel], S["tension_min"][sel], label="tension_min")

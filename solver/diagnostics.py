@@ -455,6 +455,8 @@ FOLD_TURN = math.pi / 2
 CONTACT_PANELS = 0.5
 #: How far back from the stop `failure_mechanism` looks (time units).
 FAILURE_WINDOW = 2.0
+#: The solver's reason for a step whose membrane passes through itself (SolveStatus.CROSSED).
+CROSSED_REASON = "the membrane crosses itself"
 
 
 def _panel_length(x, y, alpha, a):
@@ -470,8 +472,9 @@ def failure_mechanism(series, alpha, reason="", window=FAILURE_WINDOW):
     between two adjacent panels ('fold, leading edge' at alpha < -0.9, 'fold, trailing edge'
     at alpha > 0.9, else 'fold, interior'), or a free-sheet element closer to the membrane
     than CONTACT_PANELS times the nearest panel's length ('sheet contact'). Without either:
-    'runaway stretch' when that is the solver's reason, else 'unclassified'; a file without
-    the records gives ('', nan).
+    'self-crossing' or 'runaway stretch' when that is the solver's reason (the membrane
+    crosses itself, `SolveStatus.CROSSED`; a runaway stretch), at the stop, else
+    'unclassified'; a file without the records gives ('', nan).
     """
     if "turn_max" not in series or "prox_dist" not in series:
         return "", math.nan
@@ -486,6 +489,8 @@ def failure_mechanism(series, alpha, reason="", window=FAILURE_WINDOW):
         if np.isfinite(d) and d < CONTACT_PANELS * _panel_length(
                 series["x"][i], series["y"][i], alpha, series["prox_alpha"][i]):
             return "sheet contact", float(t[i])
+    if reason.startswith(CROSSED_REASON):
+        return "self-crossing", float(t[-1])
     if "runaway stretch" in reason:
         return "runaway stretch", float(t[-1])
     return "unclassified", math.nan

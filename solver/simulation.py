@@ -21,6 +21,7 @@ import numpy as np
 from . import chebyshev as ch
 from ._jit import jit
 from .bound_sheet import free_sheet_velocities
+from .diagnostics import CROSSED_REASON
 from .forces import forces
 from .membrane import (FreeSheet, History, crosses_itself, evaluate, fold_record, make_work,
                        membrane_phys, newton, operators, rest_history, self_gap)
@@ -84,7 +85,7 @@ _STATUS_TEXT = {SolveStatus.CONVERGED: "converged",
                 SolveStatus.NOT_CONVERGED: "Newton did not converge",
                 SolveStatus.SINGULAR: "singular or non-finite linear system",
                 SolveStatus.RUNAWAY: "runaway stretch or non-finite state",
-                SolveStatus.CROSSED: "the membrane crosses itself"}
+                SolveStatus.CROSSED: CROSSED_REASON}
 
 
 @dataclass(slots=True)

@@ -179,6 +179,8 @@ def test_failure_mechanism_takes_the_first_event():
         "runaway stretch", 1.0)
     mech, t = failure_mechanism(S, a, "Newton did not converge", 10)
     assert mech == "unclassified" and math.isnan(t)
+    assert failure_mechanism(S, a, "the membrane crosses itself at t = 1 (h = 1e-06)", 10) == (
+        "self-crossing", 1.0)
     assert failure_mechanism({"t": np.zeros(1)}, a)[0] == ""
 
 
