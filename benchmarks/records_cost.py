@@ -58,7 +58,7 @@ def main(argv=None):
             f"self-crossing check (per step):     {per_call(lambda: crosses_itself(sim.Z1), 3000):8.1f} us"]
     sim.num = replace(num, absorb=0.5)
     rows.append(f"absorption check (per step, absorb > 0): "
-                f"{per_call(lambda: sim._absorb(sim.Z1), 300):4.0f} us")
+                f"{per_call(lambda: sim._absorb(sim.Z1, sim.zw, sim.d2w), 300):4.0f} us")
     for r in rows:
         print(r)
     if args.doc:

@@ -99,3 +99,12 @@ def test_bending_ladder_reruns_each_failure_once_and_counts_against_the_referenc
     text = bl.table(runs, outcomes, 1e-4)
     assert "| 0.0001 | 2 of 3 | 0 | 0 | 0 of 2 |" in text
     assert "| 5e-05 | 2 of 3 | 1 | 1 | 0 of 1 |" in text
+
+
+def test_records_cost_times_every_record(capsys):
+    rc = _benchmark("records_cost")
+    rc.main([])
+    out = capsys.readouterr().out
+    for label in ("one time step", "proximity record", "fold record", "free-sheet snapshot",
+                  "self-crossing check", "absorption check"):
+        assert label in out
