@@ -10,6 +10,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from solver.tables.runs import PROVENANCE
+
 REPO = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
@@ -69,9 +71,12 @@ def interrupted_build(results, sig, group=True):
 
 
 def tables(results):
+    """The build's tables, less the columns naming the code that made them: a commit made
+    while the suite runs changes those, not what is compared."""
     out = {}
     for name in ("runs", "steady", "table1"):
         df = pd.read_csv(results / "tables" / f"{name}.csv")
+        df = df.drop(columns=[c for c in PROVENANCE if c in df])
         if "path" in df:
             df["path"] = df["path"].str.replace(str(results), "RESULTS", regex=False)
         out[name] = df
