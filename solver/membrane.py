@@ -431,8 +431,9 @@ def _apart(a, b, c, d, reach):
 
 @jit
 def crosses_itself(Z):
-    """Whether two panels of the node polyline Z that share no node meet: the membrane has
-    passed through itself, which a membrane without contact forces cannot describe."""
+    """Whether two panels of the node polyline Z that share no node meet (`self_gap` is 0):
+    the membrane has passed through itself, which a membrane without contact forces cannot
+    describe."""
     m = Z.size
     # a polyline that advances along its chord at every node is a graph over the chord,
     # and a graph cannot meet itself: the usual case costs O(m)
@@ -440,14 +441,7 @@ def crosses_itself(Z):
     for k in range(m - 1):
         dz = Z[k + 1] - Z[k]
         if dz.real * u.real + dz.imag * u.imag <= 0.0:
-            break
-    else:
-        return False
-    for i in range(m - 3):
-        for j in range(i + 2, m - 1):
-            if not _apart(Z[i], Z[i + 1], Z[j], Z[j + 1], 0.0) and _panels_cross(
-                    Z[i], Z[i + 1], Z[j], Z[j + 1]):
-                return True
+            return self_gap(Z)[0] == 0.0
     return False
 
 
