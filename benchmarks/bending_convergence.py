@@ -30,7 +30,8 @@ RUNS = {
     "sweep, leading-edge fold": dict(R1=100.0, R3=10.0, T0=0.01, A=5.0, tack_time=10.0, xi=0.2),
     "sweep, trailing-edge fold": dict(R1=10.0, R3=100.0, T0=0.1, A=20.0, tack_time=10.0, xi=0.2),
 }
-BASE_RTOL, BASE_ATOL = Numerics().rtol, Numerics().atol
+_DEFAULT = Numerics()
+BASE_RTOL, BASE_ATOL = _DEFAULT.rtol, _DEFAULT.atol
 
 
 def variations(R2, m97):

@@ -30,10 +30,11 @@ FIGURE_RUNS = ("fig. 7(c)", "fig. 9(d), R1 = 100")
 def failed_runs(csv):
     """The two figure runs, then the other failed tacks of a runs.csv, as run dicts."""
     d = pd.read_csv(csv)
-    runs = [dict(RUNS[name]) for name in FIGURE_RUNS]
+    figure = [dict(RUNS[name]) for name in FIGURE_RUNS]
+    runs = list(figure)
     for r in d[d.status == "failed"].to_dict("records"):
         run = {k: float(r[k]) for k in KEYS}
-        if any(run == f for f in runs[:len(FIGURE_RUNS)]) and r["sigma"] == 0 and r["chord"] == 2:
+        if run in figure and r["sigma"] == 0 and r["chord"] == 2:
             continue
         run.update(sigma=float(r["sigma"]), chord=float(r["chord"]), t_i=float(r["t_i"]),
                    tf=float(r["t_f"]))
@@ -46,17 +47,17 @@ def _one(args):
     return row(result(folder, run, dict(R2=R2)))
 
 
-def table(runs, outcomes, ref):
-    """Markdown: one row per R2 against the reference R2."""
+def table(runs, by_R2, ref):
+    """Markdown: one row per R2 of by_R2 ({R2: a `row` per run}) against the reference R2."""
     lines = [f"{len(runs)} tacks (the failed ones of the build without bending rigidity and "
              f"the two figure runs); against R2 = {ref:g}:", "",
              "| R2 | completed | fail here, complete at the reference | complete here, fail at "
              "the reference | flip class changed (of both completed) |",
              "|---|---|---|---|---|"]
-    base = outcomes[ref]
-    for R2, rows in outcomes.items():
+    base = by_R2[ref]
+    done_ref = [r["status"] == "completed" for r in base]
+    for R2, rows in by_R2.items():
         done = [r["status"] == "completed" for r in rows]
-        done_ref = [r["status"] == "completed" for r in base]
         both = [i for i in range(len(rows)) if done[i] and done_ref[i]]
         changed = sum(rows[i]["flip"] != base[i]["flip"] for i in both)
         lines.append(f"| {R2:g} | {sum(done)} of {len(rows)} | "
@@ -80,13 +81,13 @@ def main(argv=None):
     if args.reference not in args.R2:
         p.error(f"--reference {args.reference:g} is not one of --R2")
     runs = failed_runs(args.runs_csv)
-    outcomes = {}
+    by_R2 = {}
     with Pool(args.jobs) as pool:
         for R2 in args.R2:
-            outcomes[R2] = pool.map(_one, [(args.folder, r, R2) for r in runs], chunksize=1)
-            print(f"R2 = {R2:g}: {sum(r['status'] == 'completed' for r in outcomes[R2])} "
+            by_R2[R2] = pool.map(_one, [(args.folder, r, R2) for r in runs], chunksize=1)
+            print(f"R2 = {R2:g}: {sum(r['status'] == 'completed' for r in by_R2[R2])} "
                   f"of {len(runs)} completed", flush=True)
-    text = f"machine: {machine()}\n\n" + table(runs, outcomes, args.reference)
+    text = f"machine: {machine()}\n\n" + table(runs, by_R2, args.reference)
     print(text)
     if args.doc:
         write_block(args.doc, "bending_ladder", text)

@@ -66,7 +66,7 @@ class PhysicsFailure(Exception):
 
 
 class SolveStatus(IntEnum):
-    """Outcome of a step's solve. CONVERGED and NOT_CONVERGED are `membrane.newton`'s status
+    """Status of a step's solve. CONVERGED and NOT_CONVERGED are `membrane.newton`'s status
     codes; SINGULAR (a singular or non-finite linear system), RUNAWAY (a non-finite or
     runaway stretch) and CROSSED (the solved membrane passes through itself,
     `membrane.crosses_itself`) are what `Simulation.attempt` finds around the solve."""
@@ -91,7 +91,7 @@ _STATUS_TEXT = {SolveStatus.CONVERGED: "converged",
 @dataclass(slots=True)
 class Attempt:
     """One tried step (`Simulation.attempt`): its size, end time and trailing edge, the
-    outcome of its solve, its scaled local error estimate (None for a failed solve, and for
+    status of its solve, its scaled local error estimate (None for a failed solve, and for
     fixed steps, which take none), and what `Simulation.commit` needs to take it. Valid until
     the next attempt: the solved state lives in the simulation's work arrays and trial
     buffers."""

@@ -95,8 +95,8 @@ def test_bending_ladder_reruns_each_failure_once_and_counts_against_the_referenc
     assert runs[:2] == [bl.RUNS[n] for n in bl.FIGURE_RUNS] and len(runs) == 3
     assert runs[2]["chord"] == 1.9 and runs[2]["tf"] == 500.0
     ok, bad = dict(status="completed", flip="flipped"), dict(status="failed", flip="indeterminate")
-    outcomes = {1e-4: [ok, ok, bad], 5e-5: [ok, bad, ok]}
-    text = bl.table(runs, outcomes, 1e-4)
+    by_R2 = {1e-4: [ok, ok, bad], 5e-5: [ok, bad, ok]}
+    text = bl.table(runs, by_R2, 1e-4)
     assert "| 0.0001 | 2 of 3 | 0 | 0 | 0 of 2 |" in text
     assert "| 5e-05 | 2 of 3 | 1 | 1 | 0 of 1 |" in text
 
