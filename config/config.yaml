@@ -21,6 +21,7 @@ numerics:
   save_dt: 0.1   # saving interval
   shedding: segment  # newest shed vorticity: segment (behind the TE) or point (blob at the TE)
   R2: 1.0e-4     # bending rigidity: keeps a slack heavy membrane from crumpling (docs/failures.md); 0 = the paper's membrane (config/membrane.yaml)
+  bend_latch: true  # R2 acts only once the membrane has been compressed: steady shapes and membranes that stay taut are the paper's
 
 # Steady runs (ramp of eq. (13), eq:transientVartheta, eta = 5): figs. 2, 4, 5, 6, 18 and the
 # initial shapes of every tack.

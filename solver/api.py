@@ -138,6 +138,7 @@ def simulate_steady(R3, T0, A, R1=DEFAULTS.steady_R1, tf=DEFAULTS.steady_t_f, nu
                  ramp_rtol=float(ramp_num.rtol),
                  polish_shift=shift, wake_dipole_lost=sim.dipole_lost,
                  n_absorbed=sim.n_absorbed, gamma_absorbed=sim.gamma_absorbed,
+                 t_bend=sim.t_bend,
                  wake_save_dt=float(wake_save_dt), **_failure(status, reason, series, a),
                  n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames),
                  n_newton=sim.n_iter, n_residuals=sim.n_resid)
@@ -212,7 +213,8 @@ def simulate_tack(steady, R1, tack_time, xi=0.0, sigma=0.0, chord=2.0, t_i=DEFAU
                  n_steps=sim.n_steps, n_jacobians=sim.n_jac, **_step_history(sim, frames),
                  n_newton=sim.n_iter, n_residuals=sim.n_resid,
                  wake_dipole_lost=sim.dipole_lost, n_absorbed=sim.n_absorbed,
-                 gamma_absorbed=sim.gamma_absorbed, wake_save_dt=float(wake_save_dt),
+                 gamma_absorbed=sim.gamma_absorbed, t_bend=sim.t_bend,
+                 wake_save_dt=float(wake_save_dt),
                  **_failure(status, reason, series, sim.alpha))
     attrs.update({k: v for k, v in kin.attrs().items() if k not in attrs})
     attrs.update(numerics_attrs(num))

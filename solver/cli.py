@@ -150,6 +150,11 @@ def _add_numerics(p):
                    help="bending rigidity that regularises a slack membrane: internal force "
                         "T shat - d_s(R2 kappa) nhat, hinged ends (docs/method.md; 0: none, the "
                         f"paper's membrane; default {DEFAULTS.R2:g}; the pipeline's presets use 1e-4)")
+    g.add_argument("--bend-latch", action="store_true",
+                   help="the bending rigidity --R2 acts only from the first step in which the "
+                        "membrane is compressed (some tension < 0) on, and in no steady solve: "
+                        "a membrane that stays in tension is the paper's (docs/method.md; "
+                        "default: R2 acts throughout; the pipeline's presets set it)")
     g.add_argument("--absorb", type=_ranged("--absorb", "absorb"), default=DEFAULTS.absorb,
                    help="a free-sheet element closer to the membrane than this many lengths of "
                         "the nearest panel joins the bound sheet, its circulation kept "
@@ -261,7 +266,7 @@ def _numerics(args):
     try:
         return Numerics(m=args.m, delta=args.delta, delta0=args.delta0, save_dt=args.save_dt,
                         shedding=args.shedding, absorb=args.absorb, wrinkling=args.wrinkling,
-                        R2=args.R2,
+                        R2=args.R2, bend_latch=args.bend_latch,
                         **chosen).validate()
     except ValueError as exc:
         raise InputError(_flag_names(str(exc))) from None

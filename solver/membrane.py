@@ -70,10 +70,14 @@ carries: -inf (the elastic law everywhere) or 0 (wrinkling: no compressive tensi
 (0: none, the paper's membrane; `Numerics.R2`); docs/method.md."""
 
 
-def membrane_phys(R1, R3, T0, numerics):
-    """`Phys` of a membrane (R1, R3, T0) under the membrane settings of `numerics`."""
+def membrane_phys(R1, R3, T0, numerics, compressed=False):
+    """`Phys` of a membrane (R1, R3, T0) under the membrane settings of `numerics`.
+
+    With `Numerics.bend_latch` the bending rigidity acts only once the membrane has been
+    `compressed` (docs/method.md); without, always."""
+    bends = compressed or not numerics.bend_latch
     return Phys(float(R1), float(R3), float(T0), 0.0 if numerics.wrinkling else -np.inf,
-                float(numerics.R2))
+                float(numerics.R2) if bends else 0.0)
 
 Work = namedtuple("Work", "Z Za Zaa sa shat nhat Zt Ztt R W Kn A b q mu tau Gam Gt p ps Ts dTs M dM")
 Work.__doc__ = """Arrays filled by `evaluate`: geometry (Z, d_alpha Z, d_alpha^2 Z, stretch sa,
@@ -380,13 +384,21 @@ def newton(u, zte, ops, hist, wake, phys, unsteady, work, Jinv, have_jac, weight
 
 
 @jit
+def tension_min(sa, T0, R3):
+    """The smallest tension T0 + R3 (sa - 1) over the nodes (eq. (4), eq:membrane; < 0:
+    compressed)."""
+    tmin = np.inf
+    for i in range(sa.size):
+        tmin = min(tmin, T0 + R3 * (sa[i] - 1.0))
+    return tmin
+
+
+@jit
 def fold_record(Z, sa, T0, R3):
-    """(smallest tension T0 + R3 (sa - 1), largest turning angle between adjacent panels of
+    """(smallest tension (`tension_min`), largest turning angle between adjacent panels of
     the node polyline Z, index of its node)."""
     m = Z.size
-    tmin = np.inf
-    for i in range(m):
-        tmin = min(tmin, T0 + R3 * (sa[i] - 1.0))
+    tmin = tension_min(sa, T0, R3)
     best, jbest = -1.0, 1
     for j in range(1, m - 1):
         turn = abs(np.angle((Z[j + 1] - Z[j]) / (Z[j] - Z[j - 1])))

@@ -34,6 +34,7 @@ class Numerics:
     dt_min: float = 1e-6        # an adaptive step that must go below this ends the run
     wrinkling: bool = False     # True: no compressive tension, T = max(T0 + R3 (ds/dalpha - 1), 0)
     R2: float = 0.0             # bending rigidity that regularises a slack membrane (0: none, the paper's membrane)
+    bend_latch: bool = False    # True: R2 acts from the first step with a compressed membrane on (before it, and in steady solves, none)
     absorb: float = 0.0         # free-sheet element closer to the membrane than absorb x panel length joins the bound sheet (0: never)
 
     def validate(self):

@@ -18,7 +18,7 @@ TAG_KEYS = {"m": "m", "dt": "dt", "rtol": "rtol", "atol": "atol", "dtmax": "dt_m
             "dtmin": "dt_min", "delta": "delta", "save": "save_dt", "delta0": "delta0",
             "absorb": "absorb", "bend": "R2"}
 #: Tag settings a file written before they existed does not record: their defaults.
-TAG_DEFAULTS = {"absorb": 0.0, "R2": 0.0, "wrinkling": 0}
+TAG_DEFAULTS = {"absorb": 0.0, "R2": 0.0, "wrinkling": 0, "bend_latch": 0}
 TAG_TIMES = {"steady": {"steadytf": "t_f"}, "tack": {"ti": "t_i", "tf": "t_f"}}
 
 _NUMBER = r"-?[0-9]+(?:\.[0-9]+)?(?:e[-+][0-9]+)?"
@@ -44,8 +44,8 @@ def path_parameters(path, kind):
                 out[keys[m.group(1)]] = float(m.group(2))
             elif item.startswith("shed"):
                 out["shedding"] = item[len("shed"):]
-            elif item == "wrinkling":
-                out["wrinkling"] = 1
+            elif item in ("wrinkling", "bendlatch"):
+                out["wrinkling" if item == "wrinkling" else "bend_latch"] = 1
         out["fixed_step"] = 1 if "dt" in out else 0      # adaptive tags have rtol ... dtmin
         out.setdefault("shedding", "point")
         for key, default in TAG_DEFAULTS.items():

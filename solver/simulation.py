@@ -24,7 +24,8 @@ from .bound_sheet import free_sheet_velocities
 from .diagnostics import CROSSED_REASON
 from .forces import forces
 from .membrane import (FreeSheet, History, crosses_itself, evaluate, fold_record, make_work,
-                       membrane_phys, newton, operators, rest_history, self_gap)
+                       membrane_phys, newton, operators, rest_history, self_gap,
+                       tension_min)
 from .wake import (absorbed_elements, absorbed_history_offset, advect, blob_radii, coarsen,
                    nearest_beside, wake_velocity_at)
 
@@ -38,6 +39,11 @@ WAKE_CAPACITY = 4096
 #: A solve whose stretch ds/dalpha exceeds this anywhere has run away: an elastic membrane
 #: stretches by a few percent to tens of percent, so this is a diverged, not a physical, state.
 MAX_STRETCH = 20.0
+
+#: `Numerics.bend_latch`: a membrane is compressed where its tension is below -this R3, a
+#: strain this far short of the tension-free one (a straight membrane's computed stretch is
+#: off by rounding, ~1e-15).
+COMPRESSION_STRAIN = 1e-9
 
 #: A time within this fraction of a step of a point of the trailing-edge grid is that point:
 #: the step times are sums of steps, which round differently from t0 + k dt.
@@ -198,10 +204,10 @@ class Simulation:
     STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
                     "d2w", "r0w", "tw", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
     STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_resid", "n_steps", "n_rejected",
-                     "dipole_lost", "n_absorbed", "gamma_absorbed")
+                     "dipole_lost", "n_absorbed", "gamma_absorbed", "bending", "t_bend")
     REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
                "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
-               "_jinv_try", "_du", "_milne", "_serial", "_phys_c", "_phys_of")
+               "_jinv_try", "_du", "_milne", "_serial", "_phys_c", "_phys_key")
     #: The arrays with one entry per free-sheet element (the first nw are live).
     WAKE_ARRAYS = ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw")
     #: Scratch of the same length: proximity search, and the free sheet of an attempt.
@@ -209,7 +215,9 @@ class Simulation:
 
     def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
-        self._phys_of = self._phys_c = None
+        self._phys_key = self._phys_c = None
+        self.bending = False        # R2 acts (from the start, or once compressed: `Numerics.bend_latch`) ...
+        self.t_bend = np.nan        # ... and since when (NaN: not yet)
         self.kin = kinematics
         self.num = numerics
         m = numerics.m
@@ -271,6 +279,7 @@ class Simulation:
         self.q = self.work.q.copy()
         self._accept_work()
         self._velocities_of_wake()
+        self._note_compression()
 
     # ---- checkpoint state ----------------------------------------------------------
     def get_state(self):
@@ -307,9 +316,26 @@ class Simulation:
         return np.concatenate([Z[1:-1].real, Z[1:-1].imag])
 
     def _phys(self):
-        if self._phys_of is not self.num:      # built once per settings
-            self._phys_c, self._phys_of = membrane_phys(self.R1, self.R3, self.T0, self.num), self.num
+        key = self._phys_key
+        if key is None or key[0] is not self.num or key[1] != self.bending:
+            # built once per settings and bending state
+            self._phys_c = membrane_phys(self.R1, self.R3, self.T0, self.num,
+                                         compressed=self.bending)
+            self._phys_key = (self.num, self.bending)
         return self._phys_c
+
+    def _note_compression(self):
+        """`Numerics.bend_latch`: the first accepted state with a compressed node (tension
+        below -COMPRESSION_STRAIN R3, eq. (4), eq:membrane) switches the bending rigidity
+        on for the rest of the run (docs/method.md); without the latch, R2 acts from the
+        start. The Jacobian is rebuilt for the new residual."""
+        if self.bending or self.num.R2 <= 0.0:
+            return
+        if not self.num.bend_latch:
+            self.bending, self.t_bend = True, self.t
+        elif tension_min(self.acc_sa, self.T0, self.R3) < -COMPRESSION_STRAIN * self.R3:
+            self.bending, self.t_bend = True, self.t
+            self.have_jac = False
 
     def set_grid(self, t0, dt, n):
         """Precompute the trailing-edge positions on the step grid t0 + k dt, k = 0..n
@@ -544,6 +570,7 @@ class Simulation:
         self.t = t1
         self.h_prev = h
         self.n_steps += 1
+        self._note_compression()
         self.nw, _, lost = coarsen(self.zw, self.gw, self.uw, self.uw_prev, self.r0w, self.tw, self.nw,
                                    zte, self.num.wake_dmin, self.num.wake_eps)
         self.dipole_lost += lost

@@ -91,6 +91,7 @@ def test_schema_numerics_bounds_are_the_table():
     assert props.pop("shedding")["enum"] == list(SHEDDING)
     assert props.pop("fixed_step")["type"] == "boolean"
     assert props.pop("wrinkling")["type"] == "boolean"
+    assert props.pop("bend_latch")["type"] == "boolean"
     assert set(props) <= set(NUMERICS)
     for key, spec in props.items():
         bounds = {k: v for k, v in spec.items() if k not in ("description", "default")}
@@ -98,7 +99,8 @@ def test_schema_numerics_bounds_are_the_table():
 
 
 @pytest.mark.parametrize("key", sorted(SCHEMA["properties"]["numerics"]["properties"].keys()
-                                       - {"shedding", "fixed_step", "wrinkling"}))
+                                       - {"shedding", "fixed_step", "wrinkling",
+                                          "bend_latch"}))
 def test_config_accepts_exactly_the_numerics_range(key):
     rng = NUMERICS[key]
     for v in _probes(rng):

@@ -26,7 +26,7 @@ TACK_PARAMS = TACK_KEYS + ("t_i", "t_f", "m", "dt", "delta", "save_dt")
 TACK_RESULTS = ("status", "status_reason", "t_reached", "y_defl", "y_dist", "t1", "t2", "t3",
                 "flip", "oscillation", "oscillating", "lift", "drag", "lift_noLES", "drag_noLES",
                 "kappa_bar", "prox_min", "n_absorbed", "tension_min", "turn_max",
-                "self_gap_min", "failure_mechanism", "failure_t")
+                "self_gap_min", "t_bend", "failure_mechanism", "failure_t")
 #: Parameter and result columns of steady.csv.
 STEADY_PARAMS = ("R1", "R3", "T0", "A", "eta", "t_f", "m", "dt", "delta")
 STEADY_RESULTS = ("status", "status_reason", "t_reached", "steady_converged", "y_defl",
@@ -53,7 +53,7 @@ STRING_COLUMNS = ("status", "status_reason", "flip", "sets", "shedding", "versio
                   "git_commit", "path", "failure_mechanism")
 INT_COLUMNS = ("m", "newton_maxit", "max_halvings", "steady_converged", "git_dirty",
                "n_absorbed")
-BOOL_COLUMNS = ("oscillating", "fixed_step", "wrinkling") + SET_KINDS
+BOOL_COLUMNS = ("oscillating", "fixed_step", "wrinkling", "bend_latch") + SET_KINDS
 
 
 def typed(df):

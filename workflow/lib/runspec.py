@@ -51,6 +51,7 @@ def numerics_tag(numerics, steady, tack):
                else f"_shed{numerics['shedding']}_delta0={fmt(numerics['delta0'])}")
             + ("" if not numerics.get("absorb", 0.0) else f"_absorb{fmt(numerics['absorb'])}")
             + ("" if not numerics.get("R2", 0.0) else f"_bend{fmt(numerics['R2'])}")
+            + ("_bendlatch" if numerics.get("bend_latch", False) else "")
             + ("_wrinkling" if numerics.get("wrinkling", False) else ""))
 
 

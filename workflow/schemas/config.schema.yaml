@@ -144,6 +144,7 @@ properties:
       save_dt: {type: number, exclusiveMinimum: 0, description: saving interval (with fixed_step a multiple of dt)}
       wrinkling: {type: boolean, default: false, description: "no compressive tension, T = max(T0 + R3 (ds/dalpha - 1), 0) (docs/method.md); the run folder gets _wrinkling when true"}
       R2: {type: number, minimum: 0, maximum: 1, default: 0, description: "bending rigidity that regularises a slack membrane (0: none, the paper's membrane; docs/method.md); the run folder gets _bend<value> unless it is 0"}
+      bend_latch: {type: boolean, default: false, description: "true: R2 acts only from the first step in which the membrane is compressed (some tension < 0) on, and in no steady solve (docs/method.md); the run folder gets _bendlatch when true"}
       absorb: {type: number, minimum: 0, maximum: 2, default: 0, description: "a free-sheet element closer to the membrane than absorb panel lengths joins the bound sheet (0: never; docs/method.md); the run folder gets _absorb<value> unless it is 0"}
       shedding: {type: string, enum: [point, segment], default: segment, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model>_delta0=<delta0> unless it is point"}
   steady:
