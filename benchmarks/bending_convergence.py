@@ -1,21 +1,28 @@
 """Formerly failing tacks with the bending rigidity R2: its own parameter, the step and m.
 
 Four runs that stop at the default (R2 = 0): fig. 7(c)'s, fig. 9(d)'s R1 = 100 run, and two
-of the sweep (a leading-edge and a trailing-edge fold). Each runs with R2 from its own steady
-shape (computed with the same R2) to t_f = 500, at the base setting (R2, m = 49, default
-numerics) and with one thing changed: R2 halved, R2 doubled, smaller steps (the local error
-tolerance rtol divided by 3, and rtol and atol divided by 10, which for the O(h^3) local
-error of BDF2 is about half the step), and m = 97 (--m97; a few minutes a run on one
-core). Prints status, y_dist, the flip class, t1 and the lift at t_f of each, then the
-spread of y_dist and of the lift over the R2 variations, over the step variations and over
-m. Result files go to FOLDER and are reused when present.
+of the sweep (a leading-edge and a trailing-edge fold). Each runs with R2, latched as the
+presets have it (R2 acts from the first compressed step on; --no-bend-latch: throughout),
+from its own steady shape to t_f = 500, at the base setting (R2, m = 49, default numerics)
+and with one thing changed: R2 halved, R2 doubled, other steps (the local error tolerance
+rtol divided by 3; rtol and atol divided by 10 and multiplied by 8, which for the O(h^3)
+local error of BDF2 are about half and twice the step), and m = 97 (--m97; a few minutes a
+run on one core). Prints status, y_dist, the flip class, t1, the lift at t_f and the
+mean lift over the last fifth of the run of each, then the spread of y_dist and of the
+lifts over the R2 variations, over the step variations and over m. Result files go to
+FOLDER and are reused when present; the missing ones are computed in J worker processes.
 
-    python benchmarks/bending_convergence.py [--R2 1e-4] [--m97] [--folder bending_runs] [--doc FILE]
+    python benchmarks/bending_convergence.py [--R2 1e-4] [--no-bend-latch] [--m97]
+                                             [--folder bending_runs] [-j 2] [--doc FILE]
 """
 import argparse
+import os
 import sys
+from multiprocessing import Pool
 from pathlib import Path
 
+os.environ.setdefault("OMP_NUM_THREADS", "1")       # one core per worker process
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
 
@@ -34,16 +41,17 @@ _DEFAULT = Numerics()
 BASE_RTOL, BASE_ATOL = _DEFAULT.rtol, _DEFAULT.atol
 
 
-def variations(R2, m97):
+def variations(R2, m97, latch=True):
     """(label, group, Numerics settings): the base, then one change each."""
-    out = [("base", "base", dict(m=49, R2=R2)),
-           ("R2 / 2", "R2", dict(m=49, R2=R2 / 2)),
-           ("R2 x 2", "R2", dict(m=49, R2=R2 * 2)),
-           ("rtol / 3", "step", dict(m=49, R2=R2, rtol=BASE_RTOL / 3)),
-           ("tolerances / 10", "step", dict(m=49, R2=R2, rtol=BASE_RTOL / 10,
-                                            atol=BASE_ATOL / 10))]
+    base = dict(m=49, R2=R2) | (dict(bend_latch=True) if latch else {})
+    out = [("base", "base", base),
+           ("R2 / 2", "R2", base | dict(R2=R2 / 2)),
+           ("R2 x 2", "R2", base | dict(R2=R2 * 2)),
+           ("rtol / 3", "step", base | dict(rtol=BASE_RTOL / 3)),
+           ("tolerances / 10", "step", base | dict(rtol=BASE_RTOL / 10, atol=BASE_ATOL / 10)),
+           ("tolerances x 8", "step", base | dict(rtol=BASE_RTOL * 8, atol=BASE_ATOL * 8))]
     if m97:
-        out.append(("m = 97", "m", dict(m=97, R2=R2)))
+        out.append(("m = 97", "m", base | dict(m=97)))
     return out
 
 
@@ -69,10 +77,23 @@ def result(folder, run, settings):
     return load(path)
 
 
+def compute(job):
+    """`row` of `result(folder, run, settings)` for job = (folder, run, settings): the unit
+    of work of a worker process."""
+    return row(result(*job))
+
+
+#: The mean lift is taken over the last this fraction of the run: an oscillating run's
+#: lift at t_f is one phase of its oscillation.
+LIFT_MEAN_FRACTION = 0.2
+
+
 def row(res):
     s = summarize(res)
+    t, lift = res.series["t"], res.series["lift"]
+    late = t >= t[-1] * (1 - LIFT_MEAN_FRACTION)
     return dict(status=s["status"], t=s["t_reached"], y_dist=s["y_dist"], flip=s["flip"],
-                t1=s["t1"], lift=s["lift"])
+                t1=s["t1"], lift=s["lift"], lift_mean=float(lift[late].mean()))
 
 
 def spread(rows, key):
@@ -83,28 +104,39 @@ def spread(rows, key):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--R2", type=float, default=1e-4, help="base bending rigidity (default 1e-4)")
+    p.add_argument("--bend-latch", action=argparse.BooleanOptionalAction, default=True,
+                   help="R2 acts from the first compressed step on, as in the presets "
+                        "(default; --no-bend-latch: throughout)")
     p.add_argument("--m97", action="store_true", help="also run every case at m = 97 (slow)")
     p.add_argument("--folder", default="bending_runs", help="result files (default bending_runs)")
+    p.add_argument("-j", "--jobs", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--doc", help="markdown file whose block 'bending_convergence' gets the tables")
     args = p.parse_args(argv)
-    var = variations(args.R2, args.m97)
+    var = variations(args.R2, args.m97, args.bend_latch)
+    jobs = [(args.folder, run, settings) for run in RUNS.values() for _, _, settings in var]
+    with Pool(args.jobs) as pool:
+        rows_all = iter(pool.map(compute, jobs, chunksize=1))
     lines = [f"machine: {machine()}", "",
-             f"base: R2 = {args.R2:g}, m = 49, rtol = {BASE_RTOL:g}; t_f = 500", "",
-             "| run | setting | status | y_dist | flip | t1 | lift at t_f |",
-             "|---|---|---|---|---|---|---|"]
+             f"base: R2 = {args.R2:g}{' from the first compressed step on' if args.bend_latch else ''}"
+             f", m = 49, rtol = {BASE_RTOL:g}; t_f = 500", "",
+             "| run | setting | status | y_dist | flip | t1 | lift at t_f | mean lift, last fifth |",
+             "|---|---|---|---|---|---|---|---|"]
     summary = ["", "Spread (largest minus smallest) against the base, by what changed:", "",
-               "| run | changed | flip class | y_dist spread | lift spread |", "|---|---|---|---|---|"]
-    for name, run in RUNS.items():
+               "| run | changed | flip class | y_dist spread | lift spread | mean lift spread |",
+               "|---|---|---|---|---|---|"]
+    for name in RUNS:
         rows = {}
         for label, group, settings in var:
-            rows[label] = r = row(result(args.folder, run, settings))
+            rows[label] = r = next(rows_all)
             lines.append(f"| {name} | {label} | {r['status']} (t = {r['t']:g}) | "
-                         f"{r['y_dist']:.4f} | {r['flip']} | {r['t1']:.2f} | {r['lift']:.3f} |")
+                         f"{r['y_dist']:.4f} | {r['flip']} | {r['t1']:.2f} | {r['lift']:.3f} | "
+                         f"{r['lift_mean']:.3f} |")
         for group in dict.fromkeys(g for _, g, _ in var[1:]):
             sel = [rows["base"]] + [rows[lb] for lb, g, _ in var if g == group]
             same = len({r["flip"] for r in sel}) == 1
             summary.append(f"| {name} | {group} | {'same' if same else 'differs'} | "
-                           f"{spread(sel, 'y_dist'):.1e} | {spread(sel, 'lift'):.1e} |")
+                           f"{spread(sel, 'y_dist'):.1e} | {spread(sel, 'lift'):.1e} | "
+                           f"{spread(sel, 'lift_mean'):.1e} |")
     text = "\n".join(lines + summary)
     print(text)
     if args.doc:

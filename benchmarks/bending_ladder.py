@@ -1,27 +1,28 @@
 """Which bending rigidity R2 rescues the tacks that fail without it, and what else it changes.
 
     python benchmarks/bending_ladder.py RUNS_CSV [--R2 2.5e-5 5e-5 1e-4 2e-4] [--reference 1e-4]
-                                        [--folder ladder_runs] [-j 2] [--doc FILE]
+                                        [--no-bend-latch] [--folder ladder_runs] [-j 2]
+                                        [--doc FILE]
 
 RUNS_CSV is the runs.csv of a build without bending rigidity (config/membrane.yaml); its
 failed tacks, with figs. 7(c) and 9(d)'s R1 = 100 runs, are run again at each R2 from their
-own steady shapes (computed with the same R2), at the default numerics otherwise, in J
+own steady shapes (computed with the same R2), R2 latched as the presets have it (acting
+from the first compressed step on; --no-bend-latch: throughout), at the default numerics
+otherwise, in J
 worker processes (`bending_convergence.result`: files in FOLDER, reused when present).
 Prints, per R2, how many complete, how many fail that complete at the reference R2 and the
 other way round, and how many of the runs that complete at both change flip class.
 """
 import argparse
-import os
 import sys
 from multiprocessing import Pool
 from pathlib import Path
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")       # one core per worker process
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+# first: it keeps each worker process to one core before numpy loads
+from bending_convergence import RUNS, compute  # noqa: E402
 import pandas as pd  # noqa: E402
 from _machine import machine, write_block  # noqa: E402
-from bending_convergence import RUNS, TACK_OPTIONS, result, row  # noqa: E402
 
 KEYS = ("R1", "R3", "T0", "A", "tack_time", "xi")
 FIGURE_RUNS = ("fig. 7(c)", "fig. 9(d), R1 = 100")
@@ -40,11 +41,6 @@ def failed_runs(csv):
                    tf=float(r["t_f"]))
         runs.append(run)
     return runs
-
-
-def _one(args):
-    folder, run, R2 = args
-    return row(result(folder, run, dict(R2=R2)))
 
 
 def table(runs, by_R2, ref):
@@ -74,6 +70,9 @@ def main(argv=None):
                    help="bending rigidities to try (default 2.5e-5 5e-5 1e-4 2e-4)")
     p.add_argument("--reference", type=float, default=1e-4,
                    help="the R2 the others are compared with (default 1e-4, one of --R2)")
+    p.add_argument("--bend-latch", action=argparse.BooleanOptionalAction, default=True,
+                   help="R2 acts from the first compressed step on, as in the presets "
+                        "(default; --no-bend-latch: throughout)")
     p.add_argument("--folder", default="ladder_runs", help="result files (default ladder_runs)")
     p.add_argument("-j", "--jobs", type=int, default=2, help="worker processes (default 2)")
     p.add_argument("--doc", help="markdown file whose block 'bending_ladder' gets the table")
@@ -84,7 +83,9 @@ def main(argv=None):
     by_R2 = {}
     with Pool(args.jobs) as pool:
         for R2 in args.R2:
-            by_R2[R2] = pool.map(_one, [(args.folder, r, R2) for r in runs], chunksize=1)
+            settings = dict(R2=R2) | (dict(bend_latch=True) if args.bend_latch else {})
+            by_R2[R2] = pool.map(compute, [(args.folder, r, settings) for r in runs],
+                                 chunksize=1)
             print(f"R2 = {R2:g}: {sum(r['status'] == 'completed' for r in by_R2[R2])} "
                   f"of {len(runs)} completed", flush=True)
     text = f"machine: {machine()}\n\n" + table(runs, by_R2, args.reference)

@@ -134,17 +134,39 @@ def table(rows):
     return "\n".join(lines)
 
 
-def figure(rows, path, per_class=2):
+#: Most failed runs the figure draws.
+MAX_PANELS = 8
+#: The figure closes in on a membrane that ends closer to itself than this (panel lengths).
+CLOSE_GAP = 0.5
+
+
+def _crossed(res):
+    return str(res.attrs.get("status_reason", "")).startswith(CROSSED_REASON)
+
+
+def drawn(rows, per_class=2):
+    """The rows (path, result, mechanism, ...) the figure draws: every failed run with
+    records, or with more than MAX_PANELS of them up to `per_class` of each mechanism, the
+    runs that did not stop by crossing themselves first."""
+    chosen = [r for r in rows if "turn_max" in r[1].series]
+    if len(chosen) <= MAX_PANELS:
+        return chosen
+    seen, some = Counter(), []
+    for r in sorted(chosen, key=lambda r: _crossed(r[1])):
+        if seen[r[2]] < per_class:
+            some.append(r)
+            seen[r[2]] += 1
+    return some[:MAX_PANELS]
+
+
+def figure(rows, path):
+    """The last shapes, closed in on the fold or crossing, and the records of the `drawn`
+    rows."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    chosen, seen = [], Counter()
-    for r in rows:
-        if "turn_max" in r[1].series and seen[r[2]] < per_class:
-            chosen.append(r)
-            seen[r[2]] += 1
-    chosen = chosen[:6]
+    chosen = drawn(rows)
     fig, axs = plt.subplots(len(chosen), 2, figsize=(10, 2.6 * len(chosen)), squeeze=False)
     for (p, res, mech, t_ev, rec), (a0, a1) in zip(chosen, axs):
         S, a = res.series, res.attrs
@@ -156,19 +178,22 @@ def figure(rows, path, per_class=2):
             w = wake_at(res, -1)
             a0.scatter(w["x"], w["y"], s=4, c=np.sign(w["gamma"]), cmap="coolwarm",
                        vmin=-1, vmax=1, lw=0, label=f"free sheet, t = {w['t']:.2f}")
-        crossed = str(a.get("status_reason", "")).startswith(CROSSED_REASON)
+        crossed = _crossed(res)
         edge = rec["prox_alpha"] if mech == "sheet contact" else rec["turn_alpha"]
-        if crossed and "self_gap_alpha" in S:
-            edge = S["self_gap_alpha"][-1]      # where the membrane meets itself
+        # where the membrane meets itself, or comes within CLOSE_GAP panels of it
+        close = "self_gap" in S and (crossed or S["self_gap"][-1] < CLOSE_GAP)
+        if close:
+            edge = S["self_gap_alpha"][-1]
         j = int(np.argmin(np.abs(res.alpha - edge))) if np.isfinite(edge) else 0
         xc, yc = S["x"][-1][j], S["y"][-1][j]
         half = 0.25
-        if crossed:        # close in on the crossing: 15 panels of the membrane there
+        if close:          # close in on it: 15 panels of the membrane there
             k = min(j, res.alpha.size - 2)
             half = min(half, max(0.03, 15 * np.hypot(S["x"][-1][k + 1] - S["x"][-1][k],
                                                       S["y"][-1][k + 1] - S["y"][-1][k])))
             a0.plot(xc, yc, "o", mfc="none", mec="r", ms=12,
-                    label=f"crosses itself, t = {t[-1]:.2f}")
+                    label=f"crosses itself, t = {t[-1]:.2f}" if crossed else
+                    f"{S['self_gap'][-1]:.2f} panels from itself, t = {t[-1]:.2f}")
         a0.set_xlim(xc - half, xc + half)
         a0.set_ylim(yc - 0.8 * half, yc + 0.8 * half)
         a0.set_aspect("equal")
@@ -197,7 +222,8 @@ def main(argv=None):
     p.add_argument("results", nargs="*", default=["results"], help="results folders (default results)")
     p.add_argument("--window", type=float, default=FAILURE_WINDOW,
                    help=f"time units before the stop that are searched (default {FAILURE_WINDOW:g})")
-    p.add_argument("--figure", help="write a PNG of the first failures of each mechanism")
+    p.add_argument("--figure", help=f"write a PNG of the failures (at most {MAX_PANELS}: then up "
+                                    "to two of each mechanism)")
     p.add_argument("--doc", help="markdown file whose block 'failures' (with --compare: "
                                  "'failures_compare') gets the output")
     p.add_argument("--block", help="name of the block of --doc that gets the output (default "

@@ -4,8 +4,8 @@ Sample: the 18 (R3, T0, A) cells of Table I at R1 = 1, tack_time = 10, xi = 0, a
 R1 = 100, tack_time = 80, xi = 0.2, T0 = 0.1, A in {5, 10, 20}, R3 in {10, 100}. Every tack runs
 to t_f = 500 on one core, from the same steady shape, once with the default numerics and once
 with fixed steps (dt = 0.01, point shedding), and optionally (`--modes bending`) adaptive with
-the presets' bending rigidity R2 = 1e-4 from a steady shape with the same R2 (with --rtols,
-once per tolerance). Prints one row per run, then the median and mean wall time of each mode;
+the presets' bending rigidity R2 = 1e-4, latched (from the first compressed step on), from a
+steady shape with the same settings (with --rtols, once per tolerance). Prints one row per run, then the median and mean wall time of each mode;
 with --write, puts the table into docs/performance.md.
 
     python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed bending]
@@ -28,7 +28,7 @@ from solver.numerics import Numerics  # noqa: E402
 
 MODES = {"adaptive (default)": Numerics(),
          "fixed dt = 0.01, point": Numerics(fixed_step=True, dt=0.01, shedding="point"),
-         "bending R2 = 1e-4 (adaptive)": Numerics(R2=1e-4)}
+         "bending R2 = 1e-4 latched (adaptive)": Numerics(R2=1e-4, bend_latch=True)}
 
 
 def sample():
@@ -52,9 +52,10 @@ def main():
     args = ap.parse_args()
     modes = {m: num for m, num in MODES.items() if m.split()[0] in args.modes}
     if args.rtols and "bending" in args.modes:
-        del modes["bending R2 = 1e-4 (adaptive)"]
+        del modes["bending R2 = 1e-4 latched (adaptive)"]
         for r in args.rtols:
-            modes[f"bending R2 = 1e-4, rtol = {r:g}"] = Numerics(R2=1e-4, rtol=r, atol=0.1 * r)
+            modes[f"bending R2 = 1e-4 latched, rtol = {r:g}"] = Numerics(
+                R2=1e-4, bend_latch=True, rtol=r, atol=0.1 * r)
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     lines = [f"machine: {machine()}; t_f = {args.tf:g}", "",
              "| R1 | R3 | T0 | A | tack_time | xi | " + " | ".join(
@@ -65,10 +66,12 @@ def main():
     for p in sample():
         cells = []
         for mode, num in modes.items():
-            key = (p["R3"], p["T0"], p["A"], num.R2)    # a steady shape of the same membrane
+            # a steady shape of the same membrane
+            key = (p["R3"], p["T0"], p["A"], num.R2, num.bend_latch)
             if key not in steadies:
-                steadies[key] = simulate_steady(*key[:3], numerics=Numerics(R2=num.R2),
-                                                progress=False)
+                steadies[key] = simulate_steady(
+                    *key[:3], numerics=Numerics(R2=num.R2, bend_latch=num.bend_latch),
+                    progress=False)
             t0 = time.perf_counter()
             r = simulate_tack(steadies[key], R1=p["R1"], tack_time=p["tack_time"], xi=p["xi"],
                               tf=args.tf, numerics=num, progress=False)

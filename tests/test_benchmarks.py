@@ -101,6 +101,23 @@ def test_bending_ladder_reruns_each_failure_once_and_counts_against_the_referenc
     assert "| 5e-05 | 2 of 3 | 1 | 1 | 0 of 1 |" in text
 
 
+def test_the_failure_figure_draws_every_failure_or_the_uncrossed_first():
+    fl = _benchmark("failures")
+    from types import SimpleNamespace
+
+    def row(mech, reason):
+        return ("p.h5", SimpleNamespace(series={"turn_max": []}, attrs={"status_reason": reason}),
+                mech, 0.0, {})
+
+    crossed = [row("fold, interior", fl.CROSSED_REASON) for _ in range(fl.MAX_PANELS)]
+    newton = row("fold, interior", "Newton did not converge")
+    assert fl.drawn(crossed[:-1] + [newton]) == crossed[:-1] + [newton]
+    # more than fit: two of the mechanism, the run that did not cross itself first
+    assert fl.drawn(crossed + [newton]) == [newton, crossed[0]]
+    no_records = ("q.h5", SimpleNamespace(series={}, attrs={}), "", 0.0, {})
+    assert fl.drawn([no_records, newton]) == [newton]
+
+
 def test_records_cost_times_every_record(capsys):
     rc = _benchmark("records_cost")
     rc.main([])

@@ -72,6 +72,36 @@ def test_state_round_trip_continues_bitwise(steady_file, tmp_path):
     assert a.nw == b.nw and np.array_equal(a.gw[:a.nw], b.gw[:b.nw])
 
 
+@pytest.mark.parametrize("n_saved", [10, 30], ids=["before", "after"])
+def test_a_resumed_run_bends_from_the_same_step(steady_file, tmp_path, n_saved):
+    """`Numerics.bend_latch`: a run resumed before or after its first compressed step
+    (t = 1.1 here) switches the bending on at the same time, and steps on bitwise."""
+    from solver.io import load
+    st = load(steady_file)
+    Z0 = st.series["x"][-1] + 1j * st.series["y"][-1]
+    num = Numerics(**NUM, R2=1e-4, bend_latch=True)
+
+    def fresh():
+        sim = Simulation(10.0, 10.0, 1.0, Tack(10.0, 2.0, xi=0.2, t_i=0.5), num, Z0)
+        sim.add_starting_vortex(1.0 + 1e4)
+        sim.set_grid(0.0, num.dt, 400)
+        return sim
+
+    a = fresh()
+    for _ in range(n_saved):
+        advance(a, num.dt)
+    path = tmp_path / "c.npz"
+    ckpt.save(path, a, [a.frame() | {"wall_time": 0.0}], n_saved, {"x": 1})
+    b = fresh()
+    b.set_state(ckpt.load(path)[2])
+    for _ in range(60):
+        advance(a, num.dt)
+        advance(b, num.dt)
+    assert a.bending and b.bending and a.t_bend == b.t_bend
+    assert abs(a.t_bend - 1.1) < 1e-9
+    assert np.array_equal(a.Z1, b.Z1) and a.frame()["lift"] == b.frame()["lift"]
+
+
 def test_a_checkpoint_without_some_state_is_unreadable_not_a_crash(steady_file, tmp_path):
     """A checkpoint from a version that kept fewer state scalars is refused with
     ValueError, which the run loop reports and then starts afresh."""

@@ -30,7 +30,7 @@ TACK_RESULTS = ("status", "status_reason", "t_reached", "y_defl", "y_dist", "t1"
 #: Parameter and result columns of steady.csv.
 STEADY_PARAMS = ("R1", "R3", "T0", "A", "eta", "t_f", "m", "dt", "delta")
 STEADY_RESULTS = ("status", "status_reason", "t_reached", "steady_converged", "y_defl",
-                  "lift", "lift_noLES", "drag", "drag_noLES", "kappa_bar")
+                  "lift", "lift_noLES", "drag", "drag_noLES", "kappa_bar", "t_bend")
 #: Run sets a tack run can belong to (membership columns of runs.csv).
 SET_KINDS = ("sweep", "overshoot", "slack")
 #: Every numerical setting of a run (`solver.numerics.Numerics`), a column of both tables.
