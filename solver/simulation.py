@@ -216,8 +216,8 @@ class Simulation:
     def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
         self._phys_key = self._phys_c = None
-        self.bending = False        # R2 acts (from the start, or once compressed: `Numerics.bend_latch`) ...
-        self.t_bend = np.nan        # ... and since when (NaN: not yet)
+        self.bending = False    # R2 acts (from the start, or once compressed: bend_latch) ...
+        self.t_bend = np.nan    # ... and since when (NaN: not yet)
         self.kin = kinematics
         self.num = numerics
         m = numerics.m
