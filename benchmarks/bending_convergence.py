@@ -41,9 +41,15 @@ _DEFAULT = Numerics()
 BASE_RTOL, BASE_ATOL = _DEFAULT.rtol, _DEFAULT.atol
 
 
+def bending(R2, latch):
+    """Numerics settings of R2, latched or not: bend_latch is named only when set, so that
+    the result files of unlatched runs keep their names (`result`)."""
+    return dict(R2=R2) | (dict(bend_latch=True) if latch else {})
+
+
 def variations(R2, m97, latch=True):
     """(label, group, Numerics settings): the base, then one change each."""
-    base = dict(m=49, R2=R2) | (dict(bend_latch=True) if latch else {})
+    base = dict(m=49) | bending(R2, latch)
     out = [("base", "base", base),
            ("R2 / 2", "R2", base | dict(R2=R2 / 2)),
            ("R2 x 2", "R2", base | dict(R2=R2 * 2)),

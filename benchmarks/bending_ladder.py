@@ -8,8 +8,8 @@ RUNS_CSV is the runs.csv of a build without bending rigidity (config/membrane.ya
 failed tacks, with figs. 7(c) and 9(d)'s R1 = 100 runs, are run again at each R2 from their
 own steady shapes (computed with the same R2), R2 latched as the presets have it (acting
 from the first compressed step on; --no-bend-latch: throughout), at the default numerics
-otherwise, in J
-worker processes (`bending_convergence.result`: files in FOLDER, reused when present).
+otherwise, in J worker processes (`bending_convergence.result`: files in FOLDER, reused
+when present).
 Prints, per R2, how many complete, how many fail that complete at the reference R2 and the
 other way round, and how many of the runs that complete at both change flip class.
 """
@@ -20,7 +20,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 # first: it keeps each worker process to one core before numpy loads
-from bending_convergence import RUNS, compute  # noqa: E402
+from bending_convergence import RUNS, bending, compute  # noqa: E402
 import pandas as pd  # noqa: E402
 from _machine import machine, write_block  # noqa: E402
 
@@ -83,7 +83,7 @@ def main(argv=None):
     by_R2 = {}
     with Pool(args.jobs) as pool:
         for R2 in args.R2:
-            settings = dict(R2=R2) | (dict(bend_latch=True) if args.bend_latch else {})
+            settings = bending(R2, args.bend_latch)
             by_R2[R2] = pool.map(compute, [(args.folder, r, settings) for r in runs],
                                  chunksize=1)
             print(f"R2 = {R2:g}: {sum(r['status'] == 'completed' for r in by_R2[R2])} "

@@ -5,8 +5,9 @@ R1 = 100, tack_time = 80, xi = 0.2, T0 = 0.1, A in {5, 10, 20}, R3 in {10, 100}.
 to t_f = 500 on one core, from the same steady shape, once with the default numerics and once
 with fixed steps (dt = 0.01, point shedding), and optionally (`--modes bending`) adaptive with
 the presets' bending rigidity R2 = 1e-4, latched (from the first compressed step on), from a
-steady shape with the same settings (with --rtols, once per tolerance). Prints one row per run, then the median and mean wall time of each mode;
-with --write, puts the table into docs/performance.md.
+steady shape with the same settings (with --rtols, once per tolerance). Prints one row per
+run, then the median and mean wall time of each mode; with --write, puts the table into
+docs/performance.md.
 
     python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed bending]
         [--rtols 3e-5 1e-4] [--write]

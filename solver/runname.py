@@ -17,6 +17,8 @@ NAME_KEYS = {"R1": "R1", "R3": "R3", "T0": "T0", "A": "A", "tack": "tack_time", 
 TAG_KEYS = {"m": "m", "dt": "dt", "rtol": "rtol", "atol": "atol", "dtmax": "dt_max",
             "dtmin": "dt_min", "delta": "delta", "save": "save_dt", "delta0": "delta0",
             "absorb": "absorb", "bend": "R2"}
+#: Numerics-tag items that stand alone for a true setting -> attribute names.
+TAG_FLAGS = {"wrinkling": "wrinkling", "bendlatch": "bend_latch"}
 #: Tag settings a file written before they existed does not record: their defaults.
 TAG_DEFAULTS = {"absorb": 0.0, "R2": 0.0, "wrinkling": 0, "bend_latch": 0}
 TAG_TIMES = {"steady": {"steadytf": "t_f"}, "tack": {"ti": "t_i", "tf": "t_f"}}
@@ -44,8 +46,8 @@ def path_parameters(path, kind):
                 out[keys[m.group(1)]] = float(m.group(2))
             elif item.startswith("shed"):
                 out["shedding"] = item[len("shed"):]
-            elif item in ("wrinkling", "bendlatch"):
-                out["wrinkling" if item == "wrinkling" else "bend_latch"] = 1
+            elif item in TAG_FLAGS:
+                out[TAG_FLAGS[item]] = 1
         out["fixed_step"] = 1 if "dt" in out else 0      # adaptive tags have rtol ... dtmin
         out.setdefault("shedding", "point")
         for key, default in TAG_DEFAULTS.items():

@@ -13,6 +13,7 @@ accepted attempt and `Simulation.reject` keeps only what its solve learnt (the J
 counts). Which attempts are accepted, and what is tried after a rejected one, is decided in
 one place, `solver.stepsize.Stepper`.
 """
+import math
 from dataclasses import dataclass
 from enum import IntEnum
 
@@ -204,7 +205,7 @@ class Simulation:
     STATE_ARRAYS = ("Z1", "Z2", "V1", "V2", "Gam1", "Gam2", "q", "zw", "gw", "uw", "uw_prev",
                     "d2w", "r0w", "tw", "Jinv", "acc_sa", "acc_shat", "acc_nhat", "acc_p", "acc_ps")
     STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_resid", "n_steps", "n_rejected",
-                     "dipole_lost", "n_absorbed", "gamma_absorbed", "bending", "t_bend")
+                     "dipole_lost", "n_absorbed", "gamma_absorbed", "t_bend")
     REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
                "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
                "_jinv_try", "_du", "_milne", "_serial", "_phys_c", "_phys_key")
@@ -216,8 +217,7 @@ class Simulation:
     def __init__(self, R1, R3, T0, kinematics, numerics, Z0, t0=0.0, wake=None):
         self.R1, self.R3, self.T0 = float(R1), float(R3), float(T0)
         self._phys_key = self._phys_c = None
-        self.bending = False    # R2 acts (from the start, or once compressed: bend_latch) ...
-        self.t_bend = np.nan    # ... and since when (NaN: not yet)
+        self.t_bend = np.nan    # since when R2 acts (NaN: not yet; `bending`)
         self.kin = kinematics
         self.num = numerics
         m = numerics.m
@@ -324,6 +324,11 @@ class Simulation:
             self._phys_key = (self.num, self.bending)
         return self._phys_c
 
+    @property
+    def bending(self):
+        """Whether R2 acts: from the start, or once compressed (`Numerics.bend_latch`)."""
+        return not math.isnan(self.t_bend)
+
     def _note_compression(self):
         """`Numerics.bend_latch`: the first accepted state with a compressed node (tension
         below -COMPRESSION_STRAIN R3, eq. (4), eq:membrane) switches the bending rigidity
@@ -332,9 +337,9 @@ class Simulation:
         if self.bending or self.num.R2 <= 0.0:
             return
         if not self.num.bend_latch:
-            self.bending, self.t_bend = True, self.t
+            self.t_bend = self.t
         elif tension_min(self.acc_sa, self.T0, self.R3) < -COMPRESSION_STRAIN * self.R3:
-            self.bending, self.t_bend = True, self.t
+            self.t_bend = self.t
             self.have_jac = False
 
     def set_grid(self, t0, dt, n):

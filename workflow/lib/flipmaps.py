@@ -44,8 +44,8 @@ def numerics_kwargs(numerics):
     solver CLI receives them; common.smk's numerics_args turns them into its flags."""
     keys = ["m", "delta", "delta0", "save_dt", "shedding"]
     keys += ["fixed_step", "dt"] if numerics["fixed_step"] else ["rtol", "atol", "dt_max", "dt_min"]
-    # absorb, R2, bend_latch and wrinkling only when set, so that the commands of runs without them
-    # stay as they were
+    # absorb, R2, bend_latch and wrinkling only when set, so that the commands of runs
+    # without them stay as they were
     keys += ["absorb"] if numerics.get("absorb", 0.0) else []
     keys += ["R2"] if numerics.get("R2", 0.0) else []
     keys += ["bend_latch"] if numerics.get("bend_latch", False) else []

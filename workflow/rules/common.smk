@@ -228,7 +228,7 @@ def numerics_args():
     args = []
     for k, v in fm.numerics_kwargs(config["numerics"]).items():
         flag = f"--{k.replace('_', '-')}"
-        if k in ("fixed_step", "wrinkling", "bend_latch"):
+        if isinstance(v, bool):        # a switch: numerics_kwargs passes only true ones
             args.append(flag)
         else:
             args.append(f"{flag} {v if isinstance(v, str) else rs.fmt(v)}")
