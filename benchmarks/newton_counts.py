@@ -23,7 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
 from sample_speed import sample  # noqa: E402
 
-from solver import simulation  # noqa: E402
+from solver import scheme  # noqa: E402
 from solver.api import simulate_steady, simulate_tack  # noqa: E402
 from solver.diagnostics import classify_flip, flip_times, y_dist  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
@@ -96,14 +96,14 @@ def main():
     args = ap.parse_args()
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     if args.fraction is not None:
-        simulation.NEWTON_FRACTION = args.fraction
+        scheme.NEWTON_FRACTION = args.fraction
     if args.load:
         saved = json.loads(Path(args.load).read_text())
         args.tf, rows = saved["tf"], saved["rows"]
         print(f"machine: {saved['machine']}; t_f = {args.tf:g} (rows of {args.load})")
     else:
         print(f"machine: {machine()}; t_f = {args.tf:g}; Newton fraction "
-              f"{simulation.NEWTON_FRACTION:g}", flush=True)
+              f"{scheme.NEWTON_FRACTION:g}", flush=True)
         rows = measure(args.tf)
     print(_summary(rows))
     if args.save:

@@ -19,7 +19,7 @@ from _machine import machine, write_block  # noqa: E402
 
 from solver.api import STARTING_VORTEX_DISTANCE, initial_state, simulate_steady  # noqa: E402
 from solver.kinematics import Tack  # noqa: E402
-from solver.membrane import crosses_itself  # noqa: E402
+from solver.geometry import crosses_itself  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
 from solver.runner import run, wake_snapshot  # noqa: E402
 from solver.simulation import Simulation  # noqa: E402

@@ -64,7 +64,7 @@ FREE_SHEET = [("bound_sheet.py", "free_sheet_velocities")]
 NODES = [("wake.py", "wake_velocity_at")]
 UPKEEP = [("wake.py", "coarsen"), ("wake.py", "absorbed_elements"), ("wake.py", "advect"),
           ("wake.py", "absorbed_history_offset")]
-LOCAL_ERROR = [("simulation.py", "_local_error")]
+LOCAL_ERROR = [("scheme.py", "local_error")]
 TE_KINEMATICS = [("simulation.py", "set_grid"), ("kinematics.py", "te_position", ("_te",))]
 FRAMES = [("runner.py", "save_frame")]
 STEP = [("stepsize.py", "step")]
@@ -80,7 +80,7 @@ PARTS = (("quasi-Newton solve (`membrane.newton`)", True),
          ("free-sheet velocities (`free_sheet_velocities`: Birkhoff-Rott, bound sheet, blob radii)", True),
          ("free sheet on the nodes (`wake_velocity_at`)", True),
          ("free-sheet upkeep (advection, coarsening, blob radii, absorption kernels)", True),
-         ("local error (`Simulation._local_error`)", False),
+         ("local error (`scheme.BDF2.local_error`)", False),
          ("trailing-edge kinematics (`set_grid`, `te_position`)", False),
          ("saving frames (`save_frame`, `Simulation.frame`)", False),
          ("Python glue (rest of `Stepper.step`, `attempt`, `commit`)", False),

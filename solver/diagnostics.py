@@ -18,6 +18,7 @@ from scipy.optimize import brentq
 
 from . import chebyshev
 from .files import plain
+from .geometry import CROSSED_REASON
 
 #: Runs that stopped before this time are excluded from statistics (paper sec. 4).
 T_MIN_USABLE = 150.0
@@ -455,8 +456,6 @@ FOLD_TURN = math.pi / 2
 CONTACT_PANELS = 0.5
 #: How far back from the stop `failure_mechanism` looks (time units).
 FAILURE_WINDOW = 2.0
-#: The solver's reason for a step whose membrane passes through itself (SolveStatus.CROSSED).
-CROSSED_REASON = "the membrane crosses itself"
 
 
 def _panel_length(x, y, alpha, a):

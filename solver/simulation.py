@@ -1,4 +1,4 @@
-"""The state of one simulation and its time step.
+"""The state of one simulation and its time step (the scheme's formulas: `solver.scheme`).
 
 One step t -> t + h:
   1. advect the free sheet to t + h (Adams-Bashforth 2 on the Birkhoff-Rott velocities),
@@ -19,14 +19,13 @@ from enum import IntEnum
 
 import numpy as np
 
-from . import chebyshev as ch
 from ._jit import jit
 from .bound_sheet import free_sheet_velocities
-from .diagnostics import CROSSED_REASON
 from .forces import forces
-from .membrane import (FreeSheet, History, crosses_itself, evaluate, fold_record, make_work,
-                       membrane_phys, newton, operators, rest_history, self_gap,
-                       tension_min)
+from .geometry import CROSSED_REASON, crosses_itself, self_gap, turn_max
+from .membrane import (FreeSheet, History, bending_acts, compressed, evaluate, make_work, membrane_phys,
+                       newton, operators, rest_history, tension_min)
+from .scheme import BDF2
 from .wake import (absorbed_elements, absorbed_history_offset, advect, blob_radii, coarsen,
                    nearest_beside, wake_velocity_at)
 
@@ -41,30 +40,9 @@ WAKE_CAPACITY = 4096
 #: stretches by a few percent to tens of percent, so this is a diverged, not a physical, state.
 MAX_STRETCH = 20.0
 
-#: `Numerics.bend_latch`: a membrane is compressed where its tension is below -this R3, a
-#: strain this far short of the tension-free one (a straight membrane's computed stretch is
-#: off by rounding, ~1e-15).
-COMPRESSION_STRAIN = 1e-9
-
 #: A time within this fraction of a step of a point of the trailing-edge grid is that point:
 #: the step times are sums of steps, which round differently from t0 + k dt.
 GRID_TOLERANCE = 1e-7
-
-
-#: Milne's constant for BDF2 with a quadratic predictor at constant steps: local error
-#: = (2/9) / (2/9 + 5/12) |corrector - predictor| = 8/23 |corrector - predictor|.
-ERROR_CONSTANT = 8.0 / 23.0
-
-#: An error-controlled step's Newton iteration stops when its estimated error, in the norm
-#: of the step's error test, is below this fraction of the local error tolerance. CVODE and
-#: scipy's BDF use 0.1-0.3; here the iterate's error enters the next steps' error estimates
-#: through d_t zeta and d_tt zeta, and 0.1-0.2 took markedly more steps than 0.02 on a calm
-#: tack (docs/performance.md).
-NEWTON_FRACTION = 0.02
-
-#: An adaptive step keeps the stored inverse Jacobian (with its Broyden updates) while the
-#: BDF2 coefficient a0 ~ 1/h stays within this relative change of the one it was built at.
-JACOBIAN_A0_CHANGE = 0.5
 
 
 class PhysicsFailure(Exception):
@@ -137,61 +115,6 @@ def runaway(sa, max_stretch):
     return False
 
 
-@jit
-def milne_difference(P, Zc, Ztc, du, a0, h, Zpred, Vpred, atol, rtol, dz, dv, sz):
-    """max over nodes of |P (Z - Zpred)| and h |P (Zt - Vpred)|, each over atol + rtol |Z|,
-    where Z, Zt are the solve's iterate Zc, Ztc less the unapplied correction du (interior
-    nodes: real parts, then imaginary parts) and P is the low-pass projection. dz, dv and sz
-    are scratch of length m (the two differences and the weights)."""
-    m = Zc.size
-    ni = m - 2
-    for k in range(m):
-        d = du[k - 1] + 1j * du[ni + k - 1] if 0 < k < m - 1 else 0j
-        z = Zc[k] - d
-        dz[k] = z - Zpred[k]
-        dv[k] = Ztc[k] - a0 * d - Vpred[k]
-        sz[k] = atol + rtol * abs(z)
-    e = 0.0
-    for i in range(m):
-        pz = 0j
-        pv = 0j
-        for k in range(m):
-            pz += P[i, k] * dz[k]
-            pv += P[i, k] * dv[k]
-        e = max(e, abs(pz) / sz[i], h * abs(pv) / sz[i])
-    return e
-
-
-@jit
-def extrapolate(Z1, V1, V2, h, h_prev, Zp, Vp):
-    """Zp = Z1 + h V1 + h^2/2 (V1 - V2)/h_prev and Vp = V1 + h (V1 - V2)/h_prev: zeta and
-    d_t zeta extrapolated by a step h (V = d_t zeta at the last two steps, h_prev apart)."""
-    s = 0.5 * h * h
-    w = h / h_prev
-    inv = 1.0 / h_prev      # as numpy divides a complex by a real: times the reciprocal
-    for i in range(Z1.size):
-        dV = V1[i] - V2[i]
-        Zp[i] = Z1[i] + h * V1[i] + s * (dV * inv)
-        Vp[i] = V1[i] + w * dV
-
-
-def bdf2_coefficients(h, h_prev):
-    """d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1}; BDF1 when there is no history."""
-    if h_prev is None:
-        return 1.0 / h, -1.0 / h, 0.0
-    w = h / h_prev
-    return (1 + 2 * w) / ((1 + w) * h), -(1 + w) / h, w * w / ((1 + w) * h)
-
-
-def ab2_weights(h, h_prev):
-    """Variable-step Adams-Bashforth 2: y^{n+1} = y^n + h (c1 f^n - c2 f^{n-1}).
-
-    With w = h / h_prev, c1 = 1 + w/2 and c2 = w/2; the first step (no history) uses
-    f^{n-1} = f^n, i.e. Euler."""
-    w = 1.0 if h_prev is None else h / h_prev
-    return 1 + 0.5 * w, 0.5 * w
-
-
 class Simulation:
     """Membrane history for BDF2, bound sheet, free sheet with its AB2 velocities, and the
     quasi-Newton inverse Jacobian: everything one step needs.
@@ -207,8 +130,8 @@ class Simulation:
     STATE_SCALARS = ("t", "h_prev", "nw", "have_jac", "jac_h", "n_jac", "n_iter", "n_resid", "n_steps", "n_rejected",
                      "dipole_lost", "n_absorbed", "gamma_absorbed", "t_bend")
     REBUILT = ("R1", "R3", "T0", "kin", "num", "m", "ops", "alpha", "work", "_grid",
-               "_lowpass", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
-               "_jinv_try", "_du", "_milne", "_serial", "_phys_c", "_phys_key")
+               "scheme", "_pdist", "_pwhere", "_pidx", "_zw_try", "_gw_try", "_d2w_try",
+               "_jinv_try", "_du", "_serial", "_phys_c", "_phys_key")
     #: The arrays with one entry per free-sheet element (the first nw are live).
     WAKE_ARRAYS = ("zw", "gw", "uw", "uw_prev", "d2w", "r0w", "tw")
     #: Scratch of the same length: proximity search, and the free sheet of an attempt.
@@ -225,7 +148,7 @@ class Simulation:
         self.ops = operators(m)
         self.alpha = self.ops.alpha
         self.work = make_work(m)
-        self._lowpass = ch.lowpass_matrix(m, (m + 1) // 2)
+        self.scheme = BDF2(m)
         self._grid = None
         self.t = float(t0)
         self.h_prev = None
@@ -255,8 +178,6 @@ class Simulation:
         self.Jinv = np.zeros((2 * (m - 2), 2 * (m - 2)))
         self._jinv_try = self.Jinv.copy()
         self._du = np.zeros(2 * (m - 2))    # correction not applied to the accepted solve
-        self._milne = (np.empty(m, dtype=np.complex128), np.empty(m, dtype=np.complex128),
-                       np.empty(m))                # scratch of the local error estimate
         self._serial = 0
         self.have_jac = False
         self.jac_h = None
@@ -320,25 +241,23 @@ class Simulation:
         if key is None or key[0] is not self.num or key[1] != self.bending:
             # built once per settings and bending state
             self._phys_c = membrane_phys(self.R1, self.R3, self.T0, self.num,
-                                         compressed=self.bending)
+                                         was_compressed=self.bending)
             self._phys_key = (self.num, self.bending)
         return self._phys_c
 
     @property
     def bending(self):
-        """Whether R2 acts: from the start, or once compressed (`Numerics.bend_latch`)."""
+        """Whether R2 acts (`membrane.bending_acts`); from `t_bend` on."""
         return not math.isnan(self.t_bend)
 
     def _note_compression(self):
-        """`Numerics.bend_latch`: the first accepted state with a compressed node (tension
-        below -COMPRESSION_STRAIN R3, eq. (4), eq:membrane) switches the bending rigidity
-        on for the rest of the run (docs/method.md); without the latch, R2 acts from the
-        start. The Jacobian is rebuilt for the new residual."""
+        """From the first accepted state where the bending rigidity acts
+        (`membrane.bending_acts`: with `Numerics.bend_latch`, the first with a compressed node,
+        eq. (4), eq:membrane; without, the start), R2 acts for the rest of the run
+        (docs/method.md). The Jacobian is rebuilt for the new residual."""
         if self.bending or self.num.R2 <= 0.0:
             return
-        if not self.num.bend_latch:
-            self.t_bend = self.t
-        elif tension_min(self.acc_sa, self.T0, self.R3) < -COMPRESSION_STRAIN * self.R3:
+        if bending_acts(self.num, compressed(self.acc_sa, self.T0, self.R3)):
             self.t_bend = self.t
             self.have_jac = False
 
@@ -419,35 +338,14 @@ class Simulation:
         return float(self.gw[:self.nw].sum())
 
     def _predict(self, h):
-        """Second-order extrapolations of zeta and d_t zeta to t + h: Newton's initial guess
-        and the predictor of `_local_error` (first order on the first step)."""
-        if self.h_prev is None:
-            return self.Z1 + h * self.V1, self.V1
-        Zp = np.empty(self.m, dtype=np.complex128)
-        Vp = np.empty(self.m, dtype=np.complex128)
-        extrapolate(self.Z1, self.V1, self.V2, h, self.h_prev, Zp, Vp)
-        return Zp, Vp
+        """zeta and d_t zeta extrapolated to t + h (`scheme.BDF2.predict`)."""
+        return self.scheme.predict(self.Z1, self.V1, self.V2, h, self.h_prev)
 
     def _local_error(self, h, a0, Zpred, Vpred):
-        """Scaled estimate of the step's local error (1 = at tolerance), by Milne's device.
-
-        Predictor: the second-order extrapolations of zeta (all nodes, so the prescribed
-        trailing edge counts: fast kinematics shrink the step) and of h d_t zeta; corrector:
-        the BDF2 solution, as the accepted Newton iterate less the correction the solve did
-        not apply (`membrane.newton`; zero for a prescribed shape). Both are O(h^3) accurate,
-        so their difference estimates the local error; ERROR_CONSTANT is its constant-step
-        ratio to BDF2's own. Max norm over nodes of |difference| / (atol + rtol |zeta|). The
-        bound circulation is left out: the discrete shedding gives it a step-to-step ripple
-        that does not shrink with h.
-        The difference is first projected onto the lower half of its Chebyshev modes: the
-        grid-scale modes (a light membrane's stiff oscillation of the nodes next to the
-        leading edge) are below the spatial resolution, and BDF2 damps them; resolving
-        them in time would only drive the step towards dt_min.
-        """
+        """Scaled local error of the solved attempt (`scheme.BDF2.local_error`)."""
         num = self.num
-        e = milne_difference(self._lowpass, self.work.Z, self.work.Zt, self._du, a0, h, Zpred,
-                             Vpred, num.atol, num.rtol, *self._milne)
-        return ERROR_CONSTANT * e
+        return self.scheme.local_error(self.work.Z, self.work.Zt, self._du, a0, h, Zpred,
+                                       Vpred, num.atol, num.rtol)
 
     # ---- stepping ----------------------------------------------------------------
     def attempt(self, h, estimate=False):
@@ -462,12 +360,12 @@ class Simulation:
         n = self.num
         work = self.work
         zw, d2w = self._zw_try, self._d2w_try
-        c1, c2 = ab2_weights(h, self.h_prev)
+        c1, c2 = self.scheme.advect_weights(h, self.h_prev)
         t1 = self.t + h
         zte = self._te(t1)
         advect(self.zw, self.uw, self.uw_prev, nw, h, c1, c2, zte, n.delta, n.taper, self.r0w,
                zw, d2w)
-        a0, a1, a2 = bdf2_coefficients(h, self.h_prev)
+        a0, a1, a2 = self.scheme.coefficients(h, self.h_prev)
         Zpred, Vpred = self._predict(h)
         Zm = self._membrane_guess(t1, Zpred, zte)
         gw, absorbed, g_absorbed, dGam = self._absorb(Zm, zw, d2w)
@@ -502,20 +400,16 @@ class Simulation:
         trial copy of the inverse Jacobian, reused while a0 stays close to the one it was
         built at. Returns (status, iterations, Jacobians, residual evaluations, Gamma_new, z_new,
         inverse Jacobian)."""
-        reuse = self.have_jac and self.jac_h is not None and not (
-            self.jac_h != a0 if self.num.fixed_step else
-            abs(a0 / self.jac_h - 1.0) > JACOBIAN_A0_CHANGE)
+        n = self.num
+        reuse = self.scheme.reuse_jacobian(self.have_jac, self.jac_h, a0, n.fixed_step)
         jinv = self._jinv_try
         if reuse:
             jinv[:, :] = self.Jinv
-        n = self.num
-        # fixed steps have no error tolerance: Newton keeps its absolute rule there
-        weighted = not n.fixed_step
+        weighted, tol = self.scheme.newton_tolerance(n)
         try:
             status, its, nj, nev, gnew, znew = newton(
                 self._unknowns(Zm), zte, self.ops, hist, sheet, self._phys(), True, self.work,
-                jinv, reuse, weighted, n.rtol, n.atol,
-                NEWTON_FRACTION if weighted else n.newton_tol, n.newton_maxit, self._du)
+                jinv, reuse, weighted, n.rtol, n.atol, tol, n.newton_maxit, self._du)
         except np.linalg.LinAlgError:      # singular or non-finite Jacobian / flow matrix
             status, its, nj, nev, gnew, znew = SolveStatus.SINGULAR, 0, 1, 0, 0.0, 0j
         return status, its, nj, nev, gnew, znew, jinv
@@ -656,7 +550,8 @@ class Simulation:
         alpha of its node (pi: the membrane folds back on itself between two nodes), and how
         close the polyline comes to itself (`membrane.self_gap`, in panel lengths) with the
         alpha of the first of the two panels."""
-        tmin, turn, j = fold_record(self.Z1, self.acc_sa, self.T0, self.R3)
+        tmin = tension_min(self.acc_sa, self.T0, self.R3)
+        turn, j = turn_max(self.Z1)
         gap, i, _ = self_gap(self.Z1)
         return dict(tension_min=float(tmin), turn_max=float(turn), turn_alpha=float(self.alpha[j]),
                     self_gap=float(gap),

@@ -6,7 +6,7 @@ whose scaled local error is at most 1 (`Simulation.commit`), and otherwise rejec
 (`Simulation.reject`) and asks the control what to try instead, or ends the run. Two controls:
 
 `AdaptiveSteps`, a PI controller on the local error estimate. The estimate of
-`Simulation._local_error` is O(h^3) (BDF2 is second order), scaled so that 1 means "at
+`scheme.BDF2.local_error` is O(h^3) (BDF2 is second order), scaled so that 1 means "at
 tolerance". After an accepted step with estimate e_n the next step is
 
     h_{n+1} = min(h_n * max(SAFETY * e_n^(-0.7/3) * e_{n-1}^(0.4/3), SHRINK_MIN), GROW_MAX h_n)

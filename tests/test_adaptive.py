@@ -7,7 +7,8 @@ from solver import chebyshev as ch
 from solver.api import simulate_steady, simulate_tack
 from solver.numerics import Numerics
 from solver.runner import run, stack
-from solver.simulation import Simulation, ab2_weights, bdf2_coefficients
+from solver.scheme import ab2_weights, bdf2_coefficients
+from solver.simulation import Simulation
 from solver.stepsize import GROW_MAX
 
 LAM = -1.3

@@ -10,7 +10,7 @@ from solver.api import simulate_steady
 from solver import simulation
 from solver.diagnostics import FOLD_TURN, failure_mechanism
 from solver.kinematics import Tack
-from solver.membrane import crosses_itself, self_gap
+from solver.geometry import crosses_itself, self_gap
 from solver.numerics import Numerics
 from solver.simulation import PhysicsFailure, Simulation, SolveStatus
 from solver.stepsize import FixedSteps, Stepper, advance

@@ -173,7 +173,7 @@ def _c(rng, n):
 
 
 def test_extrapolate_is_the_numpy_predictor_bitwise(rng):
-    from solver.simulation import extrapolate
+    from solver.scheme import extrapolate
     m = 49
     for _ in range(20):
         Z1, V1, V2 = _c(rng, m), _c(rng, m), _c(rng, m)
@@ -217,7 +217,7 @@ def test_free_sheet_velocities_are_stream_sheet_and_birkhoff_rott_bitwise(rng):
 
 
 def test_milne_difference_is_the_projected_scaled_max(rng):
-    from solver.simulation import milne_difference
+    from solver.scheme import milne_difference
     m, ni, a0, h, atol, rtol = 49, 47, 31.0, 0.05, 3e-6, 3e-5
     P = ch.lowpass_matrix(m, (m + 1) // 2)
     Zc, Ztc = _c(rng, m), _c(rng, m)
