@@ -19,7 +19,7 @@ from .kinematics import Ramp, Tack
 from .diagnostics import failure_mechanism
 from .forces import forces
 from .membrane import Phys, evaluate, make_work, no_free_sheet, operators, rest_history
-from .numerics import Numerics, numerics_attrs
+from .numerics import Numerics, model_text, numerics_attrs
 from .ranges import DEFAULTS, PARAMETERS, InputError, named, run_size_problem
 from . import runner
 from .runner import stack
@@ -309,6 +309,7 @@ def prepare(kind, numerics=None, **params):
     steady = None
     if kind == "tack":
         steady = check_initial(full["initial"])
+        check_model(full["initial"], steady.attrs, num)
         check_tack(steady.attrs["A"], full, num)
     check_steps(full["tf"], num)
     return RunSpec(kind, full, num, steady)
@@ -357,6 +358,23 @@ def check_tack(A, p, num):
                          f"{p['tack_time']:g} ({why})")
     if p["tf"] <= p["t_i"]:
         raise InputError(f"{{t_f}} ({p['tf']:g}) must be larger than {{t_i}} ({p['t_i']:g})")
+
+
+def check_model(path, attrs, num):
+    """A tack starts from a steady shape of its own membrane model and node count: the model
+    (`Numerics.model`: R2, the latch, wrinkling) and m of the steady file are the tack's."""
+    from .runname import implied
+
+    have = {k: attrs.get(k, implied().get(k)) for k in ("R2", "bend_latch", "wrinkling")}
+    theirs = model_text(have["R2"], bool(have["bend_latch"]), bool(have["wrinkling"]))
+    if theirs != num.model:
+        raise InputError(f"{{initial}}: {path} was computed with {theirs}, this tack has "
+                         f"{num.model}: compute its steady shape with the same {{R2}}, "
+                         "{bend_latch} and {wrinkling}")
+    m = attrs.get("m")
+    if m is not None and int(m) != num.m:
+        raise InputError(f"{{initial}}: {path} has m = {int(m)} nodes, this tack {{m}} = "
+                         f"{num.m}: compute its steady shape with the same {{m}}")
 
 
 def check_initial(path):

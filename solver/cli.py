@@ -17,11 +17,8 @@ import tempfile
 import traceback
 from pathlib import Path
 
-from .numerics import SHEDDING, Numerics
-from .ranges import DEFAULTS as RUN, NUMERICS, PARAMETERS, InputError as RunInputError, named
-
-DEFAULTS = Numerics()
-
+from .numerics import NUMERICS, SETTINGS, Numerics, model_text
+from .ranges import DEFAULTS as RUN, PARAMETERS, InputError as RunInputError, named
 
 class InputError(RunInputError):
     """Bad user input: reported as one line naming the flag (`flag`), exit status 2."""
@@ -97,10 +94,10 @@ class _Version(argparse.Action):
         parser.exit(0)
 
 
-def _ranged(flag, key):
-    """argparse type of a number flag: in the range of `key` (`solver.ranges`), or a
-    one-line error naming the flag."""
-    rng = (NUMERICS | PARAMETERS)[key]
+def _ranged(flag, key, rng=None):
+    """argparse type of a number flag: in the range `rng` (default: that of `key`,
+    `solver.ranges` and `solver.numerics`), or a one-line error naming the flag."""
+    rng = (NUMERICS | PARAMETERS)[key] if rng is None else rng
 
     def conv(text):
         try:
@@ -116,60 +113,48 @@ def _ranged(flag, key):
 
 
 def _text(key):
-    return PARAMETERS[key].text(key)
+    """The range of a parameter in a help text, named by its flag: '0 < --tf <= 100000'."""
+    return PARAMETERS[key].text(flag(key))
+
+
+#: What each public setting's flag adds to the table's help (`solver.numerics.Numerics`).
+MODE_HELP = {"fixed": " (only with --fixed-step; e.g. {default:g})",
+             "adaptive": " (not with --fixed-step; default {default:g})"}
+
+
+def _default_text(s):
+    if s.mode is not None:
+        return MODE_HELP[s.mode].format(default=s.default)
+    if s.kind is bool:
+        return f" (default: {'on' if s.default else 'off'})"
+    return f" (default {s.default if s.kind is str else format(s.default, 'g')})"
+
+
+def add_numerics_flags(g, table=SETTINGS):
+    """One flag per public setting of the table (`solver.numerics.Setting`), default None
+    (not given); `numerics_of` fills in the table's defaults."""
+    for s in table:
+        if not s.public:
+            continue
+        kw = dict(default=None, help=s.help + _default_text(s))
+        if s.kind is bool:
+            kw["action"] = argparse.BooleanOptionalAction
+        elif s.kind is str:
+            kw["choices"] = s.choices
+        else:
+            kw["type"] = _ranged(s.flag, s.name, s.range)
+        g.add_argument(s.flag, **kw)
 
 
 def _add_numerics(p):
-    g = p.add_argument_group("resolution (defaults from the convergence study, docs/convergence.md)")
-    g.add_argument("--m", type=_ranged("--m", "m"), default=DEFAULTS.m,
-                   help=f"number of Chebyshev-Lobatto nodes on the membrane (default {DEFAULTS.m})")
-    g.add_argument("--rtol", type=_ranged("--rtol", "rtol"), default=None,
-                   help="relative local-error tolerance of the adaptive time step "
-                        f"(default {DEFAULTS.rtol:g}; docs/convergence.md)")
-    g.add_argument("--atol", type=_ranged("--atol", "atol"), default=None,
-                   help=f"absolute local-error tolerance, in half-chords (default {DEFAULTS.atol:g})")
-    g.add_argument("--dt-max", type=_ranged("--dt-max", "dt_max"), default=None,
-                   help=f"largest adaptive time step (default {DEFAULTS.dt_max:g})")
-    g.add_argument("--dt-min", type=_ranged("--dt-min", "dt_min"), default=None,
-                   help="smallest adaptive time step; a run whose error control needs a smaller "
-                        f"one ends with status 'failed' (default {DEFAULTS.dt_min:g})")
-    g.add_argument("--fixed-step", action="store_true",
-                   help="constant time step --dt instead of the adaptive step (needs --dt)")
-    g.add_argument("--dt", type=_ranged("--dt", "dt"), default=None,
-                   help=f"the constant time step of --fixed-step (e.g. {DEFAULTS.dt})")
-    g.add_argument("--delta", type=_ranged("--delta", "delta"), default=DEFAULTS.delta,
-                   help=f"blob radius of the free vortex sheet far from the trailing edge (default {DEFAULTS.delta})")
-    g.add_argument("--delta0", type=_ranged("--delta0", "delta0"), default=DEFAULTS.delta0,
-                   help="segment shedding: blob radius floor of every shed element, in half-chords "
-                        f"(default {DEFAULTS.delta0:g}; point shedding uses dt/2 instead)")
-    g.add_argument("--wrinkling", action="store_true",
-                   help="no compressive tension: T = max(T0 + R3 (ds/dalpha - 1), 0), a membrane "
-                        "without bending rigidity wrinkles instead (docs/method.md; default: "
-                        "the elastic law everywhere)")
-    g.add_argument("--R2", type=_ranged("--R2", "R2"), default=DEFAULTS.R2,
-                   help="bending rigidity that regularises a slack membrane: internal force "
-                        "T shat - d_s(R2 kappa) nhat, hinged ends (docs/method.md; 0: none, the "
-                        f"paper's membrane; default {DEFAULTS.R2:g}; the pipeline's presets use 1e-4)")
-    g.add_argument("--bend-latch", action="store_true",
-                   help="the bending rigidity --R2 acts only from the first step in which the "
-                        "membrane is compressed (some tension < 0) on, and in no steady solve: "
-                        "a membrane that stays in tension is the paper's (docs/method.md; "
-                        "default: R2 acts throughout; the pipeline's presets set it)")
-    g.add_argument("--absorb", type=_ranged("--absorb", "absorb"), default=DEFAULTS.absorb,
-                   help="a free-sheet element closer to the membrane than this many lengths of "
-                        "the nearest panel joins the bound sheet, its circulation kept "
-                        f"(docs/method.md; 0: never; default {DEFAULTS.absorb:g})")
-    g.add_argument("--save-dt", type=_ranged("--save-dt", "save_dt"),
-                   default=DEFAULTS.save_dt,
-                   help=f"interval between saved steps, a multiple of --dt (default {DEFAULTS.save_dt})")
+    g = p.add_argument_group(
+        "model and resolution (defaults: the presets', from the convergence study, "
+        "docs/model.md; --R2 0 is the paper's membrane without bending rigidity)")
+    add_numerics_flags(g)
     g.add_argument("--wake-save-dt", type=_ranged("--wake-save-dt", "wake_save_dt"),
                    default=RUN.wake_save_dt,
                    help="interval between saved snapshots of the free sheet (group "
                         f"/wake_snapshots, docs/hdf5.md; 0: none; default {RUN.wake_save_dt:g})")
-    g.add_argument("--shedding", choices=SHEDDING, default=DEFAULTS.shedding,
-                   help="model of the vorticity shed in the current step: 'point' (one blob at "
-                        "the trailing edge) or 'segment' (a uniform segment behind it, less "
-                        f"sensitive to --dt; docs/convergence.md) (default {DEFAULTS.shedding})")
     g.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     c = p.add_argument_group("restart (docs/reliability.md)")
     c.add_argument("--checkpoint", default=None,
@@ -181,8 +166,15 @@ def _add_numerics(p):
     c.add_argument("--no-checkpoint", action="store_true", help="do not write checkpoints")
 
 
+def program_name():
+    """How this program was called: `sail-tacking` (the installed command) or
+    `python -m solver`."""
+    name = Path(sys.argv[0]).name if sys.argv and sys.argv[0] else ""
+    return "python -m solver" if name in ("", "__main__.py", "-c") else name
+
+
 def build_parser():
-    p = _Parser(prog="python -m solver",
+    p = _Parser(prog=program_name(),
                 description="Membrane / vortex-sheet solver for 'Sail dynamics during tacking "
                             "maneuvers'. Lengths in half-chords, time in L/U, A in degrees.")
     p.add_argument("--version", action=_Version)
@@ -248,26 +240,23 @@ def build_parser():
     return p
 
 
-def _numerics(args):
-    adaptive = {k: getattr(args, k) for k in ("rtol", "atol", "dt_max", "dt_min")}
-    if args.fixed_step:
-        if args.dt is None:
-            raise InputError("--fixed-step needs --dt (the constant time step)")
-        given = [k for k, v in adaptive.items() if v is not None]
-        if given:
-            raise InputError(f"--{given[0].replace('_', '-')} sets the adaptive step and cannot "
-                             "be combined with --fixed-step")
-        chosen = dict(fixed_step=True, dt=args.dt)
-    else:
-        if args.dt is not None:
-            raise InputError("--dt needs --fixed-step (the adaptive step is set by --rtol, "
-                             "--atol, --dt-max, --dt-min)")
-        chosen = {k: v for k, v in adaptive.items() if v is not None}
+def numerics_of(args, table=SETTINGS, cls=Numerics):
+    """The checked `Numerics` of parsed flags: the table's defaults where a flag is not
+    given; a flag of the other kind of step (--dt without --fixed-step, --rtol with it) is
+    bad input."""
+    given = {s.name: getattr(args, s.name) for s in table
+             if s.public and getattr(args, s.name, None) is not None}
+    fixed = bool(given.get("fixed_step", False))
+    for s in table:
+        if s.name in given and s.mode == ("adaptive" if fixed else "fixed"):
+            raise InputError(
+                f"{s.flag} sets the adaptive step and cannot be combined with --fixed-step"
+                if fixed else f"{s.flag} needs --fixed-step (the adaptive step is set by "
+                              "--rtol, --atol, --dt-max, --dt-min)")
+    if fixed and "dt" not in given:
+        raise InputError("--fixed-step needs --dt (the constant time step)")
     try:
-        return Numerics(m=args.m, delta=args.delta, delta0=args.delta0, save_dt=args.save_dt,
-                        shedding=args.shedding, absorb=args.absorb, wrinkling=args.wrinkling,
-                        R2=args.R2, bend_latch=args.bend_latch,
-                        **chosen).validate()
+        return cls(**given).validate()
     except ValueError as exc:
         raise InputError(_flag_names(str(exc))) from None
 
@@ -404,7 +393,7 @@ def _dispatch(args):
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
 
-    num = _numerics(args)
+    num = numerics_of(args)
     out = _check_output(args.output)
     spec = _prepare(args, num)
     _check_named(out, args.command, num, **spec.named())
@@ -434,7 +423,9 @@ def _dispatch(args):
     if not args.quiet:
         a = res.attrs
         print(f"wrote {out}: status {a['status']}, t_reached {a['t_reached']:g}"
-              + (f" ({a['status_reason']})" if a["status_reason"] else ""), file=sys.stderr)
+              + (f" ({a['status_reason']})" if a["status_reason"] else "")
+              + f"; model {model_text(a['R2'], a['bend_latch'], a['wrinkling'], a['t_bend'])}",
+              file=sys.stderr)
     return 0
 
 

@@ -19,6 +19,7 @@ from scipy.optimize import brentq
 from . import chebyshev
 from .files import plain
 from .geometry import CROSSED_REASON
+from .numerics import model_text
 
 #: Runs that stopped before this time are excluded from statistics (paper sec. 4).
 T_MIN_USABLE = 150.0
@@ -518,7 +519,8 @@ SUMMARY_SERIES = ("x", "y", "lift", "drag", "lift_noLES", "drag_noLES", "prox_di
 def summarize(result):
     """One run as a flat dict of plain Python values (docs/interfaces.md).
 
-    Keys: every attribute of the file, then status, t_reached, y_defl, lift, drag,
+    Keys: every attribute of the file, then model (the membrane model in words,
+    `solver.numerics.model_text`), status, t_reached, y_defl, lift, drag,
     lift_noLES, drag_noLES, kappa_bar (last saved step) and, for kind == 'tack',
     y_dist, t1, t2, t3, flip, oscillation and oscillating, and the extremes of the
     membrane and free-sheet records (`contact_summary`). Whatever cannot be computed
@@ -528,6 +530,10 @@ def summarize(result):
     attrs = {k: plain(v) for k, v in result.attrs.items()}
     series = result.series
     out = dict(attrs)
+    t_bend = attrs.get("t_bend")
+    out["model"] = model_text(attrs.get("R2", 0.0), attrs.get("bend_latch", False),
+                              attrs.get("wrinkling", False),
+                              math.nan if t_bend is None else t_bend)
     t = np.asarray(series.get("t", np.zeros(0)), dtype=float).reshape(-1)
     nt = t.size
     out["status"] = attrs.get("status", "unknown")

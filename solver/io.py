@@ -306,3 +306,61 @@ def check_result(res, path="result"):
             raise ResultFileError(f"{path}: dataset {name} has shape "
                                   f"{np.shape(res.series[name])}, expected ({nt}, {m})")
     return res
+
+
+# ---- comparing two result files -------------------------------------------------------------
+#: Datasets that differ between two runs of the same command (the wall clock).
+NONDETERMINISTIC = {"wall_time"}
+#: Attributes that differ when the repository got a commit between two runs, or when the
+#: command line differs (the same run computed by hand and by the workflow).
+COMMIT_ATTRS = {"@git_commit", "provenance@git_commit", "provenance@git_dirty",
+                "provenance@attrs_sha256"}
+RUN_ATTRS = COMMIT_ATTRS | {"provenance@argv", "@initial"}
+
+
+def _deref(f, value):
+    """Object references (dimension scales' DIMENSION_LIST, REFERENCE_LIST) as the names of
+    what they point to, which two files can share; other values unchanged."""
+    if isinstance(value, h5py.Reference):
+        return f[value].name
+    if isinstance(value, np.ndarray) and value.dtype.kind in "OV":
+        return repr(_deref(f, value.tolist()))
+    if isinstance(value, (list, tuple)):
+        return [_deref(f, v) for v in value]
+    return value
+
+
+def contents(path):
+    """{dataset path: array} and {attribute owner/name: value} of a whole file."""
+    data, attrs = {}, {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset):
+                data[name] = obj[()]
+            for k, v in obj.attrs.items():
+                attrs[f"{name}@{k}"] = _deref(f, v)
+        for k, v in f.attrs.items():
+            attrs[f"@{k}"] = v
+        f.visititems(visit)
+    return data, attrs
+
+
+def differences(a, b, ignore=()):
+    """What differs between result files a and b: dataset names (bitwise, but
+    NONDETERMINISTIC) and attribute names (but `ignore`); [] when the two are the same run."""
+    da, aa = contents(a)
+    db, ab = contents(b)
+    out = sorted(set(da) ^ set(db)) + sorted(set(aa) ^ set(ab) - set(ignore))
+    for name in sorted(set(da) & set(db) - NONDETERMINISTIC):
+        x, y = da[name], db[name]
+        if x.dtype != y.dtype or x.shape != y.shape or not np.array_equal(
+                x, y, equal_nan=x.dtype.kind in "fc"):
+            out.append(name)
+    for k in sorted(set(aa) & set(ab) - set(ignore)):
+        x, y = aa[k], ab[k]
+        same = np.array_equal(x, y, equal_nan=True) if isinstance(
+            x, (float, np.floating, np.ndarray)) and np.asarray(x).dtype.kind in "fc" else (
+            np.array_equal(x, y) if isinstance(x, np.ndarray) else x == y)
+        if not same:
+            out.append(k)
+    return out

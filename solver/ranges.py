@@ -7,8 +7,9 @@ the same bounds: tests/test_ranges.py fails when the schema and the tables disag
 config that validates never gives runs that exit with bad input. `DEFAULTS` holds the
 defaults of the run parameters that are not numerics (those are `solver.numerics.Numerics`).
 
-A new numerics setting is one line in `NUMERICS` (and its field in `Numerics`).
+The numerics settings carry their ranges themselves (`solver.numerics.Numerics`).
 """
+import functools
 import math
 import numbers
 from dataclasses import dataclass
@@ -83,25 +84,6 @@ MAX_STEPS = 10 ** 7
 #: Most saved frames of a run (t_f / save_dt), and most memory they may take.
 MAX_FRAMES = 10 ** 6
 MAX_FRAME_MEMORY = 2 * 2 ** 30
-
-#: Fields of `solver.numerics.Numerics` (config key `numerics`, CLI flags --m, --dt, ...).
-NUMERICS = {
-    # tested from 13 to 129 nodes (tests, docs/convergence.md); at 513 the Newton solve of
-    # the first steps of a steady ramp no longer converges, and a step costs O(m^3)
-    "m": Range(9, 257, integer=True),
-    "dt": Range(0, 1, lo_open=True),
-    "delta": Range(0, 5, lo_open=True),
-    "delta0": Range(0, 0.1),
-    "save_dt": POSITIVE,
-    "newton_tol": POSITIVE,
-    "wake_eps": POSITIVE,
-    "rtol": Range(0, 1, lo_open=True),
-    "atol": Range(0, 1, lo_open=True),
-    "dt_max": Range(0, 1, lo_open=True),
-    "dt_min": Range(0, 1, lo_open=True),
-    "absorb": Range(0, 2),
-    "R2": Range(0, 1),
-}
 
 #: Physical parameters and run times (CLI flags; config grids may ask for less).
 PARAMETERS = {
@@ -186,7 +168,7 @@ class InputError(ValueError):
 
     def text(self, name=lambda key: key):
         s = self.args[0] if self.args else ""
-        for key in NAMED_KEYS:
+        for key in _named_keys():
             s = s.replace("{" + key + "}", name(key))
         return s
 
@@ -194,9 +176,17 @@ class InputError(ValueError):
         return self.text()
 
 
-#: Keys an InputError message may name as {key}.
-NAMED_KEYS = tuple(sorted({*PARAMETERS, *NUMERICS, "t_f", "t_i", "initial"}, key=len,
-                          reverse=True))
+def _numerics_keys(ranged=True):
+    """The numerics settings' names (ranged: those with a range only)."""
+    from .numerics import NUMERICS, SETTINGS    # numerics builds on this module's ranges
+    return tuple(NUMERICS) if ranged else tuple(s.name for s in SETTINGS)
+
+
+@functools.lru_cache(maxsize=1)
+def _named_keys():
+    """Keys an InputError message may name as {key}, longest first."""
+    return tuple(sorted({*PARAMETERS, *_numerics_keys(False), "t_f", "t_i", "initial"}, key=len,
+                        reverse=True))
 
 
 def named(message):
@@ -204,5 +194,5 @@ def named(message):
     Numerics.validate do), with those names as {key} for `InputError.text`."""
     import re
 
-    keys = "|".join(sorted([*NUMERICS, "t_f"], key=len, reverse=True))
+    keys = "|".join(sorted([*_numerics_keys(), "t_f"], key=len, reverse=True))
     return re.sub(rf"\b({keys})\b", lambda k: "{" + k.group(1) + "}", message)

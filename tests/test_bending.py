@@ -17,7 +17,7 @@ LATCHED = Numerics(**COARSE, R2=1e-4, bend_latch=True)
 @pytest.fixture(scope="module")
 def coarse_steady():
     return {name: simulate_steady(10.0, 1.0, 10.0, tf=8.0, numerics=num, progress=False)
-            for name, num in (("paper", Numerics(**COARSE)), ("latched", LATCHED))}
+            for name, num in (("paper", Numerics(**COARSE, R2=0.0)), ("latched", LATCHED))}
 
 
 def _coarse_tack(steady, R1, num):
@@ -32,7 +32,7 @@ def test_latched_bending_leaves_a_membrane_in_tension_bitwise_the_papers(coarse_
     assert np.isnan(latched.attrs["t_bend"])
     for key in ("x", "y", "gamma", "lift"):
         assert np.array_equal(paper.series[key], latched.series[key]), key
-    a = _coarse_tack(paper, 1.0, Numerics(**COARSE))
+    a = _coarse_tack(paper, 1.0, Numerics(**COARSE, R2=0.0))
     b = _coarse_tack(latched, 1.0, LATCHED)
     assert np.nanmin(a.series["tension_min"]) > 0.0 and np.isnan(b.attrs["t_bend"])
     for key in ("x", "y", "gamma", "lift", "t"):
@@ -44,7 +44,7 @@ def test_latched_bending_switches_on_at_the_first_compressed_step(coarse_steady)
     """Up to the first step with a compressed node the run is the paper's membrane; R2 acts
     from there on, and Kelvin still holds."""
     paper = coarse_steady["paper"]
-    a = _coarse_tack(paper, 10.0, Numerics(**COARSE))
+    a = _coarse_tack(paper, 10.0, Numerics(**COARSE, R2=0.0))
     b = _coarse_tack(coarse_steady["latched"], 10.0, LATCHED)
     tb = b.attrs["t_bend"]
     t, tension = a.series["t"], a.series["tension_min"]

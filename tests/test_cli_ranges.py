@@ -16,7 +16,8 @@ from pathlib import Path
 import pytest
 
 from solver import cli
-from solver.ranges import NUMERICS, PARAMETERS
+from solver.numerics import NUMERICS
+from solver.ranges import PARAMETERS
 
 M = "9"                      # the smallest m of the table
 FIXED = ["--fixed-step", "--dt", "0.05"]

@@ -16,7 +16,8 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from solver import cli
-from solver.ranges import NUMERICS, PARAMETERS
+from solver.numerics import NUMERICS, cli_args
+from solver.ranges import PARAMETERS
 from workflow.lib import configcheck
 from workflow.lib import flipmaps as fm
 from workflow.lib import runspec as rs
@@ -103,17 +104,22 @@ def run_cli(argv):
 
 def numerics_flags(cfg):
     """The numerics flags of a job, as common.smk's numerics_args writes them."""
-    out = []
-    for k, v in fm.numerics_kwargs(cfg["numerics"]).items():
-        flag = f"--{k.replace('_', '-')}"
-        out += [flag] if k == "fixed_step" else [flag, v if isinstance(v, str) else rs.fmt(v)]
-    return out
+    return cli_args(cfg["numerics"])
 
 
 def job_exit_statuses(cfg, steady_file, tmp_path, monkeypatch):
     """Exit statuses of the first steady and tack job of `cfg` (the runs replaced by a
-    fake: only the command line's checks run)."""
+    fake: only the command line's checks run). The tack starts from a steady file of the
+    config's model and m, as the workflow's do."""
+    from solver.io import write_result
+    from solver.numerics import from_config, numerics_attrs
     from tests.test_cli_errors import _fake_result
+
+    num = from_config(cfg["numerics"])
+    initial = _fake_result("steady", m=num.m)
+    initial.attrs.update(numerics_attrs(num))
+    steady_file = tmp_path / "initial.h5"
+    write_result(steady_file, initial)
 
     monkeypatch.setattr("solver.api.simulate_steady", lambda *a, **k: _fake_result("steady"))
     monkeypatch.setattr("solver.api.simulate_tack", lambda *a, **k: _fake_result("tack"))

@@ -13,7 +13,8 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from solver import cli
-from solver.ranges import NUMERICS, PARAMETERS, Range
+from solver.numerics import NUMERICS
+from solver.ranges import PARAMETERS, Range
 from solver.numerics import SHEDDING, Numerics
 
 REPO = Path(__file__).resolve().parents[1]
@@ -258,4 +259,5 @@ def test_help_texts_state_the_table():
     assert Range(hi=1).text("v") == "v <= 1"
     helps = {a.dest: a.help for a in cli.build_parser()._subparsers._group_actions[0]
              .choices["tack"]._actions}
-    assert "0.1 <= chord <= 2" in helps["chord"] and "0 < t_f <= 100000" in helps["tf"]
+    # the help names the flag: --tf is t_f
+    assert "0.1 <= --chord <= 2" in helps["chord"] and "0 < --tf <= 100000" in helps["tf"]

@@ -26,7 +26,6 @@ STEADY = ["steady", "--R3", "10", "--T0", "1", "--A", "5", "--m", "13", "--dt", 
           "--tf", "5", "--fixed-step", "--quiet"]
 TACK = ["tack", "--R1", "1", "--tack-time", "2", "--xi", "0.1", "--sigma", "0.2", "--tf", "8",
         "--m", "13", "--dt", "0.05", "--fixed-step", "--quiet"]
-NONDETERMINISTIC = {"wall_time"}
 
 
 def solver(args, cwd, env=None, timeout=300):
@@ -43,53 +42,12 @@ def finish(proc, timeout=300):
     return out, err
 
 
-def _deref(f, value):
-    """Object references (dimension scales' DIMENSION_LIST, REFERENCE_LIST) as the names of
-    what they point to, which two files can share; other values unchanged."""
-    if isinstance(value, h5py.Reference):
-        return f[value].name
-    if isinstance(value, np.ndarray) and value.dtype.kind in "OV":
-        return repr(_deref(f, value.tolist()))
-    if isinstance(value, (list, tuple)):
-        return [_deref(f, v) for v in value]
-    return value
-
-
-def contents(path):
-    """{dataset path: array} and {attribute owner/name: value} of a whole file."""
-    data, attrs = {}, {}
-    with h5py.File(path, "r") as f:
-        def visit(name, obj):
-            if isinstance(obj, h5py.Dataset):
-                data[name] = obj[()]
-            for k, v in obj.attrs.items():
-                attrs[f"{name}@{k}"] = _deref(f, v)
-        for k, v in f.attrs.items():
-            attrs[f"@{k}"] = v
-        f.visititems(visit)
-    return data, attrs
-
-
-#: provenance that legitimately differs when the repository got a commit between two runs
-COMMIT_ATTRS = {"@git_commit", "provenance@git_commit", "provenance@git_dirty",
-                "provenance@attrs_sha256"}
-
-
 def assert_same_data(a, b, ignore=()):
-    da, aa = contents(a)
-    db, ab = contents(b)
-    assert set(da) == set(db)
-    for name in sorted(da):
-        if name in NONDETERMINISTIC:
-            continue
-        assert da[name].dtype == db[name].dtype and da[name].shape == db[name].shape, name
-        assert np.array_equal(da[name], db[name], equal_nan=True), f"dataset {name} differs"
-    assert set(aa) == set(ab)
-    for k in set(aa) - set(ignore):
-        same = np.array_equal(aa[k], ab[k], equal_nan=True) if isinstance(
-            aa[k], (float, np.floating, np.ndarray)) else aa[k] == ab[k]
-        assert same, f"attribute {k}: {aa[k]!r} != {ab[k]!r}"
-    return da
+    """Every dataset of a and b bitwise equal (but `wall_time`) and every attribute equal
+    (but `ignore`); the datasets of a."""
+    diff = sio.differences(a, b, ignore=ignore)
+    assert not diff, diff
+    return sio.contents(a)[0]
 
 
 @pytest.fixture(scope="module")
@@ -166,4 +124,4 @@ def test_two_processes_on_a_fresh_numba_cache(tmp_path, twice):
     finish(solver(STEADY + ["-o", "steady.h5"], cwd=dirs[2], env=env))
     for d in dirs[1:]:
         assert_same_data(d / "steady.h5", dirs[0] / "steady.h5")
-    assert_same_data(dirs[0] / "steady.h5", twice[0] / "steady.h5", ignore=COMMIT_ATTRS)
+    assert_same_data(dirs[0] / "steady.h5", twice[0] / "steady.h5", ignore=sio.COMMIT_ATTRS)

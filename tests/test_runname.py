@@ -11,7 +11,8 @@ from solver import cli
 from solver.runname import mismatch, path_parameters
 from solver.tables import write_runs_table, write_steady_table
 
-TAG = "m13_dt0.05_delta0.2_save0.5_steadytf1_bump0.001_ti0.5_tf2_shedsegment_delta0=0.001"
+TAG = ("m13_dt0.05_delta0.2_save0.5_steadytf1_bump0.001_ti0.5_tf2_shedsegment_delta0=0.001"
+       "_bend0.0001_bendlatch")
 FAST = ["--m", "13", "--fixed-step", "--dt", "0.05", "--save-dt", "0.5", "--quiet"]
 
 

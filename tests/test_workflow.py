@@ -510,7 +510,7 @@ def test_schema_rejects_bad_values_naming_the_key(path, value, name):
 def test_schema_rejects_any_bad_m(value):
     from snakemake.exceptions import WorkflowError
 
-    from solver.ranges import NUMERICS
+    from solver.numerics import NUMERICS
 
     if NUMERICS["m"].contains(value):
         return                                      # a valid m (JSON Schema: 33.0 is an integer)

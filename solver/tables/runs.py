@@ -9,14 +9,13 @@ docs/interfaces.md). Result files are opened read-only. A file that cannot be re
 import math
 import multiprocessing
 import os
-from dataclasses import fields
 from pathlib import Path
 
 import pandas as pd
 
 from ..files import atomic_path, plain
 from ..io import load, read_provenance
-from ..numerics import Numerics
+from ..numerics import Numerics, settings
 from ..ranges import TACK_KEYS
 from ..runname import mismatch
 
@@ -33,27 +32,37 @@ STEADY_RESULTS = ("status", "status_reason", "t_reached", "steady_converged", "y
                   "lift", "lift_noLES", "drag", "drag_noLES", "kappa_bar", "t_bend")
 #: Run sets a tack run can belong to (membership columns of runs.csv).
 SET_KINDS = ("sweep", "overshoot", "slack")
-#: Every numerical setting of a run (`solver.numerics.Numerics`), a column of both tables.
-NUMERICS_COLUMNS = tuple(f.name for f in fields(Numerics))
+
+
+def numerics_columns(cls=Numerics):
+    """Every numerical setting of a run (the table `solver.numerics.Numerics`), a column of
+    both tables."""
+    return tuple(s.name for s in settings(cls))
+
+
+NUMERICS_COLUMNS = numerics_columns()
 #: Column -> key of the file's /provenance group it is read from.
 PROVENANCE = {"version": "package", "git_commit": "git_commit", "git_dirty": "git_dirty"}
 
 
-def _columns(params, results, sets=()):
+def _columns(params, results, sets=(), cls=Numerics):
     """params, results, set columns, then the numerics settings not among params, provenance."""
     return (params + results + sets + ("sets",)
-            + tuple(c for c in NUMERICS_COLUMNS if c not in params) + tuple(PROVENANCE) + ("path",))
+            + tuple(c for c in numerics_columns(cls) if c not in params) + tuple(PROVENANCE)
+            + ("path",))
 
 
 RUNS_COLUMNS = _columns(TACK_PARAMS, TACK_RESULTS, SET_KINDS)
 STEADY_COLUMNS = _columns(STEADY_PARAMS, STEADY_RESULTS)
 
 #: Types of the non-float columns (pandas nullable dtypes, so a missing value stays missing).
-STRING_COLUMNS = ("status", "status_reason", "flip", "sets", "shedding", "version",
-                  "git_commit", "path", "failure_mechanism")
-INT_COLUMNS = ("m", "newton_maxit", "max_halvings", "steady_converged", "git_dirty",
-               "n_absorbed")
-BOOL_COLUMNS = ("oscillating", "fixed_step", "wrinkling", "bend_latch") + SET_KINDS
+#: (the numerics settings' from their kind in the table)
+_SETTING_KINDS = {kind: tuple(s.name for s in settings() if s.kind is kind)
+                  for kind in (str, int, bool)}
+STRING_COLUMNS = ("status", "status_reason", "flip", "sets", "version", "git_commit", "path",
+                  "failure_mechanism") + _SETTING_KINDS[str]
+INT_COLUMNS = ("steady_converged", "git_dirty", "n_absorbed") + _SETTING_KINDS[int]
+BOOL_COLUMNS = ("oscillating",) + _SETTING_KINDS[bool] + SET_KINDS
 
 
 def typed(df):

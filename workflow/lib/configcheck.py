@@ -70,11 +70,11 @@ def check_times(config):
 def check_numerics(config):
     """Numerics and run sizes, as the solver CLI checks them."""
     from solver.kinematics import tack_problem
-    from solver.numerics import Numerics
+    from solver.numerics import from_config
     from solver.ranges import DEFAULTS, run_size_problem
 
     try:
-        num = Numerics(**fm.numerics_kwargs(config["numerics"])).validate()
+        num = from_config(config["numerics"]).validate()
     except ValueError as exc:
         error("numerics", str(exc))
     h_min = None if num.fixed_step else num.dt_min

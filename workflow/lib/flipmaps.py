@@ -39,20 +39,6 @@ def tack_settings(config, fmap):
     return {"t_i": config["tack"]["t_i"], "t_f": fmap["t_f"]}
 
 
-def numerics_kwargs(numerics):
-    """`solver.numerics.Numerics` keyword arguments of a config `numerics:` section, as the
-    solver CLI receives them; common.smk's numerics_args turns them into its flags."""
-    keys = ["m", "delta", "delta0", "save_dt", "shedding"]
-    keys += ["fixed_step", "dt"] if numerics["fixed_step"] else ["rtol", "atol", "dt_max", "dt_min"]
-    # absorb, R2, bend_latch and wrinkling only when set, so that the commands of runs
-    # without them stay as they were
-    keys += ["absorb"] if numerics.get("absorb", 0.0) else []
-    keys += ["R2"] if numerics.get("R2", 0.0) else []
-    keys += ["bend_latch"] if numerics.get("bend_latch", False) else []
-    keys += ["wrinkling"] if numerics.get("wrinkling", False) else []
-    return {k: numerics[k] for k in keys}
-
-
 def static_steady(fmap, point, scan, R1_steady):
     """Steady specs (runspec.initial_of) a point needs whatever the trials find: those of
     the coarse scan when the varied parameter changes the steady shape (A, T0), else the
@@ -64,9 +50,9 @@ def static_steady(fmap, point, scan, R1_steady):
 
 def trials(point, vary, numerics, steady, steady_dir, tack_dir, t_i, t_f, log=print):
     """`solver.flipmap.Trials` of a point whose results go to the usual paths: steady shapes
-    in steady_dir (R1 = steady['R1']), trials in tack_dir. numerics: `numerics_kwargs`."""
+    in steady_dir (R1 = steady['R1']), trials in tack_dir. numerics: a config `numerics:` section."""
     from solver.flipmap import Trials
-    from solver.numerics import Numerics
+    from solver.numerics import from_config
 
     def steady_run(A, R3, T0):
         """Path and parameters of the steady run a trial starts from (as steady_args)."""
@@ -76,5 +62,5 @@ def trials(point, vary, numerics, steady, steady_dir, tack_dir, t_i, t_f, log=pr
             params["tf"] = steady["tf"]
         return rs.steady_path(steady_dir, spec), params
 
-    return Trials(point, vary, Numerics(**numerics), steady_run,
+    return Trials(point, vary, from_config(numerics), steady_run,
                   lambda spec: rs.tack_path(tack_dir, spec), t_i=t_i, t_f=t_f, log=log)

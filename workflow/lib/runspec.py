@@ -13,6 +13,8 @@ Layout, below ``<results_dir>/runs/<numerics tag>/``::
 import itertools
 
 from solver.ranges import TACK_KEYS
+from solver.numerics import fmt
+from solver.runname import numerics_tag  # noqa: F401 (the run folder's name)
 
 #: Regular expression of one number as written by `fmt` (used as wildcard constraint).
 NUMBER = r"-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?"
@@ -23,36 +25,6 @@ TACK_DEFAULTS = {"sigma": 0.0, "chord": 2.0}
 
 class SpecError(ValueError):
     """A run spec (config or figure spec) that is missing keys or has unknown ones."""
-
-
-def fmt(x):
-    """Shortest exact decimal form of a number: 100 -> '100', 1e-2 -> '0.01', -0.2 -> '-0.2'."""
-    x = float(x)
-    if x == 0.0:
-        return "0"
-    s = repr(x)
-    if s.endswith(".0"):
-        s = s[:-2]
-    return s
-
-
-def numerics_tag(numerics, steady, tack):
-    """Folder name that fixes everything a run depends on besides its parameters."""
-    tf_steady = "default" if steady.get("tf") is None else fmt(steady["tf"])
-    if numerics.get("fixed_step", False):
-        steps = f"dt{fmt(numerics['dt'])}"
-    else:
-        steps = (f"rtol{fmt(numerics['rtol'])}_atol{fmt(numerics['atol'])}"
-                 f"_dtmax{fmt(numerics['dt_max'])}_dtmin{fmt(numerics['dt_min'])}")
-    return (f"m{int(numerics['m'])}_{steps}_delta{fmt(numerics['delta'])}"
-            f"_save{fmt(numerics['save_dt'])}_steadytf{tf_steady}_bump{fmt(steady['bump'])}"
-            f"_ti{fmt(tack['t_i'])}_tf{fmt(tack['t_f'])}"
-            + ("" if numerics.get("shedding", "point") == "point"
-               else f"_shed{numerics['shedding']}_delta0={fmt(numerics['delta0'])}")
-            + ("" if not numerics.get("absorb", 0.0) else f"_absorb{fmt(numerics['absorb'])}")
-            + ("" if not numerics.get("R2", 0.0) else f"_bend{fmt(numerics['R2'])}")
-            + ("_bendlatch" if numerics.get("bend_latch", False) else "")
-            + ("_wrinkling" if numerics.get("wrinkling", False) else ""))
 
 
 def steady_spec(spec, R1):

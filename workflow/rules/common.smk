@@ -10,6 +10,7 @@ from snakemake.utils import validate
 from workflow.lib import configcheck
 from workflow.lib import flipmaps as fm
 from workflow.lib import runspec as rs
+from solver import numerics as solver_numerics
 from solver.flipmap import scan_values
 
 validate(config, schema="../schemas/config.schema.yaml")
@@ -224,15 +225,8 @@ def get_movie_input(wildcards):
 
 
 def numerics_args():
-    """CLI flags of the config's `numerics:` (the keys of fm.numerics_kwargs, in its order)."""
-    args = []
-    for k, v in fm.numerics_kwargs(config["numerics"]).items():
-        flag = f"--{k.replace('_', '-')}"
-        if isinstance(v, bool):        # a switch: numerics_kwargs passes only true ones
-            args.append(flag)
-        else:
-            args.append(f"{flag} {v if isinstance(v, str) else rs.fmt(v)}")
-    return args
+    """CLI flags that state every numerics setting of the config (solver.numerics.cli_args)."""
+    return [" ".join(solver_numerics.cli_args(config["numerics"]))]
 
 
 def steady_args(spec):

@@ -29,7 +29,7 @@ rule flipmap_point:
     params:
         map=lambda wildcards: FLIPMAPS[wildcards.map],
         point=lambda wildcards: FLIPMAP_POINTS[wildcards.map][wildcards.point],
-        numerics=fm.numerics_kwargs(config["numerics"]),
+        numerics=config["numerics"],
         steady=STEADY_SETTINGS,
         t_i=config["tack"]["t_i"],
         steady_dir=STEADY_DIR,

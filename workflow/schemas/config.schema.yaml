@@ -127,26 +127,27 @@ properties:
   numerics:
     type: object
     additionalProperties: false
-    required: [m, delta, save_dt]
-    description: numerical resolution, passed to every solver run; bounds as in solver/ranges.py (tests/test_ranges.py)
+    description: the membrane model and numerical resolution, passed to every solver run; entries generated from solver/numerics.py
     if: {properties: {fixed_step: {const: true}}, required: [fixed_step]}
     then: {required: [dt]}
     properties:
-      m: {type: integer, minimum: 9, maximum: 257, description: Chebyshev-Lobatto nodes}
-      fixed_step: {type: boolean, default: false, description: "constant steps dt (true) or error-controlled steps (false, docs/convergence.md)"}
-      dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: the constant time step of fixed_step runs}
-      rtol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 3.0e-4, description: relative local-error tolerance of adaptive steps}
-      atol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 3.0e-5, description: absolute local-error tolerance of adaptive steps (half-chords)}
-      dt_max: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.1, description: largest adaptive step}
-      dt_min: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-6, description: smallest adaptive step; a run that needs a smaller one ends failed}
-      delta: {type: number, exclusiveMinimum: 0, maximum: 5, description: blob radius of the free sheet}
-      delta0: {type: number, minimum: 0, maximum: 0.1, default: 0.001, description: "segment shedding: blob radius floor of every shed element (half-chords); point shedding uses dt/2"}
-      save_dt: {type: number, exclusiveMinimum: 0, description: saving interval (with fixed_step a multiple of dt)}
-      wrinkling: {type: boolean, default: false, description: "no compressive tension, T = max(T0 + R3 (ds/dalpha - 1), 0) (docs/method.md); the run folder gets _wrinkling when true"}
-      R2: {type: number, minimum: 0, maximum: 1, default: 0, description: "bending rigidity that regularises a slack membrane (0: none, the paper's membrane; docs/method.md); the run folder gets _bend<value> unless it is 0"}
-      bend_latch: {type: boolean, default: false, description: "true: R2 acts only from the first step in which the membrane is compressed (some tension < 0) on, and in no steady solve (docs/method.md); the run folder gets _bendlatch when true"}
-      absorb: {type: number, minimum: 0, maximum: 2, default: 0, description: "a free-sheet element closer to the membrane than absorb panel lengths joins the bound sheet (0: never; docs/method.md); the run folder gets _absorb<value> unless it is 0"}
-      shedding: {type: string, enum: [point, segment], default: segment, description: "model of the newest shed vorticity (docs/convergence.md); the run folder gets _shed<model>_delta0=<delta0> unless it is point"}
+      # BEGIN generated numerics settings (python3 -m solver.numerics)
+      m: {"type": "integer", "minimum": 9, "maximum": 257, "default": 49, "description": "number of Chebyshev-Lobatto nodes on the membrane (docs/convergence.md); the run folder gets `_m<value>`"}
+      dt: {"type": "number", "exclusiveMinimum": 0, "maximum": 1, "description": "the constant time step of fixed_step runs (adaptive runs: their first step); the run folder gets `_dt<value>`"}
+      delta: {"type": "number", "exclusiveMinimum": 0, "maximum": 5, "default": 0.2, "description": "blob radius of the free vortex sheet far from the trailing edge; the run folder gets `_delta<value>`"}
+      delta0: {"type": "number", "minimum": 0, "maximum": 0.1, "default": 0.001, "description": "segment shedding: blob radius floor of every shed element, in half-chords, the same whatever the step (docs/convergence.md); point shedding uses dt/2; the run folder gets `_delta0=<value>` with shedding segment"}
+      save_dt: {"type": "number", "exclusiveMinimum": 0, "default": 0.1, "description": "interval between saved frames; fixed steps: a multiple of dt; adaptive steps land on every save time, so it is also the largest step taken; the run folder gets `_save<value>`"}
+      shedding: {"type": "string", "enum": ["point", "segment"], "default": "segment", "description": "model of the vorticity shed in the current step: 'point' (one blob at the trailing edge) or 'segment' (a uniform segment behind it, less sensitive to the step; docs/convergence.md); the run folder gets `_shed<value>` unless it is point"}
+      fixed_step: {"type": "boolean", "default": false, "description": "constant time steps dt instead of error-controlled steps (docs/convergence.md)"}
+      rtol: {"type": "number", "exclusiveMinimum": 0, "maximum": 1, "default": 0.0003, "description": "relative local-error tolerance of the adaptive time step (docs/convergence.md); the run folder gets `_rtol<value>`"}
+      atol: {"type": "number", "exclusiveMinimum": 0, "maximum": 1, "default": 3.0e-05, "description": "absolute local-error tolerance of the adaptive time step, in half-chords; the run folder gets `_atol<value>`"}
+      dt_max: {"type": "number", "exclusiveMinimum": 0, "maximum": 1, "default": 0.1, "description": "largest adaptive time step; the run folder gets `_dtmax<value>`"}
+      dt_min: {"type": "number", "exclusiveMinimum": 0, "maximum": 1, "default": 1.0e-06, "description": "smallest adaptive time step; a run whose error control needs a smaller one ends with status 'failed'; the run folder gets `_dtmin<value>`"}
+      wrinkling: {"type": "boolean", "default": false, "description": "no compressive tension: T = max(T0 + R3 (ds/dalpha - 1), 0), a membrane without bending rigidity wrinkles instead (docs/method.md); the run folder gets `_wrinkling` when true"}
+      R2: {"type": "number", "minimum": 0, "maximum": 1, "default": 0.0001, "description": "bending rigidity that keeps a compressed membrane from crumpling: internal force T shat - d_s(R2 kappa) nhat, hinged ends (docs/method.md, docs/failures.md); 0 is the paper's membrane (config/membrane.yaml); the run folder gets `_bend<value>` unless it is 0"}
+      bend_latch: {"type": "boolean", "default": true, "description": "R2 acts only from the first step in which the membrane is compressed (some tension < 0) on, and in no steady solve, so that a membrane that stays in tension is the paper's (docs/method.md); false: R2 acts throughout; the run folder gets `_bendlatch` when true"}
+      absorb: {"type": "number", "minimum": 0, "maximum": 2, "default": 0.0, "description": "a free-sheet element closer to the membrane than this many lengths of the nearest panel joins the bound sheet, its circulation kept (docs/method.md; 0: never); the run folder gets `_absorb<value>` unless it is 0"}
+      # END generated numerics settings
   steady:
     type: object
     additionalProperties: false
