@@ -42,9 +42,9 @@ BASE_RTOL, BASE_ATOL = _DEFAULT.rtol, _DEFAULT.atol
 
 
 def bending(R2, latch):
-    """Numerics settings of R2, latched or not: bend_latch is named only when set, so that
-    the result files of unlatched runs keep their names (`result`)."""
-    return dict(R2=R2) | (dict(bend_latch=True) if latch else {})
+    """Numerics settings of R2, latched or not (both named: the result files' names state
+    the model whatever the solver's defaults, `result`)."""
+    return dict(R2=R2, bend_latch=latch)
 
 
 def variations(R2, m97, latch=True):

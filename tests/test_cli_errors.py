@@ -17,6 +17,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+from conftest import FAST, run_cli
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -25,15 +26,6 @@ from solver.ranges import run_size_problem
 from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
-FAST = ["--m", "13", "--fixed-step", "--dt", "0.05", "--quiet"]
-
-
-def run_cli(argv):
-    """cli.main in-process: (exit status, stdout, stderr)."""
-    out, err = textio.StringIO(), textio.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        rc = cli.main([str(a) for a in argv])
-    return rc, out.getvalue(), err.getvalue()
 
 
 def files_under(folder):

@@ -1,9 +1,7 @@
 """Faults of the machine around a run: a file name too long for the folder, a full disk.
 Each gives one line and a documented exit status (2 before the run, 3 after it), and
 leaves no partial file; the checkpoint of a run whose result could not be written is kept."""
-import contextlib
 import errno
-import io as textio
 import os
 import shutil
 import subprocess
@@ -11,24 +9,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import FAST, assert_one_line_error, run_cli
 
 from solver import cli
 from solver import io as sio
 
 REPO = Path(__file__).resolve().parents[1]
-FAST = ["--m", "13", "--fixed-step", "--dt", "0.05", "--quiet"]
 STEADY = ["steady", "--R3", "10", "--T0", "1", "--A", "5", *FAST]
-
-
-def run_cli(argv):
-    err = textio.StringIO()
-    with contextlib.redirect_stdout(textio.StringIO()), contextlib.redirect_stderr(err):
-        rc = cli.main([str(a) for a in argv])
-    return rc, err.getvalue()
-
-
-def one_line(err, needle):
-    return err.count("\n") == 1 and err.startswith("error: ") and needle in err
 
 
 @pytest.mark.parametrize("extra", [[], ["--no-checkpoint"]])
@@ -37,17 +24,17 @@ def test_a_too_long_file_name_is_refused_before_the_run(tmp_path, monkeypatch, e
         raise AssertionError("the run started")
     monkeypatch.setattr("solver.api.simulate_steady", no_run)
     name = "x" * 250 + ".h5"             # fits NAME_MAX (255), its temporary name does not
-    rc, err = run_cli(STEADY + ["--tf", "1", "-o", tmp_path / name, *extra])
-    assert rc == 2 and one_line(err, "-o"), err
+    rc, _, err = run_cli(STEADY + ["--tf", "1", "-o", tmp_path / name, *extra])
+    assert_one_line_error(rc, err, "-o")
     assert "too long" in err and list(tmp_path.iterdir()) == []
-    rc, err = run_cli(STEADY + ["--tf", "1", "-o", tmp_path / ("d" * 300) / "r.h5", *extra])
-    assert rc == 2 and one_line(err, "File name too long"), err
+    rc, _, err = run_cli(STEADY + ["--tf", "1", "-o", tmp_path / ("d" * 300) / "r.h5", *extra])
+    assert_one_line_error(rc, err, "File name too long")
 
 
 def test_the_longest_accepted_name_is_written(tmp_path):
     longest = os.pathconf(tmp_path, "PC_NAME_MAX") - len("..XXXXXXXX.tmp")
     out = tmp_path / ("y" * (longest - 3) + ".h5")
-    rc, err = run_cli(STEADY + ["--tf", "0.5", "--no-checkpoint", "-o", out])
+    rc, _, err = run_cli(STEADY + ["--tf", "0.5", "--no-checkpoint", "-o", out])
     assert rc == 0 and out.exists(), err
 
 
@@ -70,7 +57,7 @@ def full_disk(tmp_path):
 def _check_full_disk(rc, err, folder, ckpt):
     assert rc == cli.EXIT_OUTPUT, err
     assert "Traceback" not in err
-    assert one_line(err, "-o") and "No space left on device" in err, err
+    assert_one_line_error(rc, err, "-o", "No space left on device", status=3)
     assert f"the checkpoint {ckpt} is kept" in err and ckpt.exists()
     assert list(folder.iterdir()) == [], "no partial file"
 
@@ -94,7 +81,7 @@ def test_a_full_disk_exits_3_in_one_line_and_keeps_the_checkpoint(tmp_path, full
             return real_open(path, mode, *args, **kwargs)
         with pytest.MonkeyPatch.context() as mp:
             mp.setattr(sio, "open", enospc_open, raising=False)
-            rc, err = run_cli(argv + ["-o", folder / "X.h5"])
+            rc, _, err = run_cli(argv + ["-o", folder / "X.h5"])
         _check_full_disk(rc, err, folder, ckpt)
     # space again: the same command resumes from the checkpoint kept
     out = tmp_path / "X.h5"
@@ -116,7 +103,7 @@ def test_other_write_errors_stay_bugs(tmp_path, monkeypatch):
 def test_summary_into_a_closed_pipe_is_quiet(tmp_path):
     """`python -m solver summary F | head -c 10`: no BrokenPipeError traceback."""
     out = tmp_path / "s.h5"
-    rc, err = run_cli(STEADY + ["--tf", "0.5", "-o", out])
+    rc, _, err = run_cli(STEADY + ["--tf", "0.5", "-o", out])
     assert rc == 0, err
     proc = subprocess.Popen([sys.executable, "-m", "solver", "summary", str(out)], cwd=REPO,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)

@@ -7,13 +7,12 @@ exit 2, one line naming the flag, no file left. Just inside a bound: the run is 
 flag named). The other values: exit 0 with a result, or exit 2 with one line naming the
 flag; never a traceback. Runs are in-process (`cli.main`) at the smallest m and t_f.
 """
-import contextlib
-import io as textio
 import math
 import tempfile
 from pathlib import Path
 
 import pytest
+from conftest import run_cli
 
 from solver import cli
 from solver.numerics import NUMERICS
@@ -97,16 +96,9 @@ def in_range(rng, text):
 @pytest.fixture(scope="module")
 def steady_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("initial") / "steady.h5"
-    rc, err = run(STEADY + FIXED + ["-o", str(path)])
+    rc, _, err = run_cli(STEADY + FIXED + ["-o", str(path)])
     assert rc == 0 and path.exists(), err
     return path
-
-
-def run(argv):
-    err = textio.StringIO()
-    with contextlib.redirect_stdout(textio.StringIO()), contextlib.redirect_stderr(err):
-        rc = cli.main(argv)
-    return rc, err.getvalue()
 
 
 def argv_for(kind, flag, text, steady, out, mode):
@@ -128,7 +120,7 @@ def check(kind, flag, text, steady, mode, expect, refused=None):
     else what went wrong."""
     with tempfile.TemporaryDirectory() as d:
         out = Path(d) / "r.h5"
-        rc, err = run(argv_for(kind, flag, text, steady, out, mode))
+        rc, _, err = run_cli(argv_for(kind, flag, text, steady, out, mode))
         left = sorted(p.name for p in Path(d).iterdir())
     one_line = err.count("\n") == 1 and err.startswith("error: ") and flag in err
     if rc == 0 and expect != "refused":

@@ -2,15 +2,14 @@
 the schema lets through (NaN, infinity, rules between keys, system folders, a missing
 figure spec), and every config that passes gives solver command lines that are not bad
 input (fuzzed from the ranges table)."""
-import contextlib
 import copy
-import io as textio
 import math
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from conftest import run_cli
 import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
@@ -95,19 +94,12 @@ def test_a_results_dir_of_its_own_passes(tmp_path):
 
 # ------------------------------------------------------------------------- fuzz
 
-def run_cli(argv):
-    err = textio.StringIO()
-    with contextlib.redirect_stdout(textio.StringIO()), contextlib.redirect_stderr(err):
-        rc = cli.main(argv)
-    return rc, err.getvalue()
-
-
 def numerics_flags(cfg):
     """The numerics flags of a job, as common.smk's numerics_args writes them."""
     return cli_args(cfg["numerics"])
 
 
-def job_exit_statuses(cfg, steady_file, tmp_path, monkeypatch):
+def job_exit_statuses(cfg, tmp_path, monkeypatch):
     """Exit statuses of the first steady and tack job of `cfg` (the runs replaced by a
     fake: only the command line's checks run). The tack starts from a steady file of the
     config's model and m, as the workflow's do."""
@@ -136,7 +128,7 @@ def job_exit_statuses(cfg, steady_file, tmp_path, monkeypatch):
             *numerics_flags(cfg)]
     out = []
     for i, argv in enumerate((steady, tack)):
-        rc, err = run_cli(argv + ["--quiet", "-o", str(tmp_path / f"job{i}.h5")])
+        rc, _, err = run_cli(argv + ["--quiet", "-o", str(tmp_path / f"job{i}.h5")])
         out.append((rc, err))
     return out
 
@@ -164,18 +156,9 @@ def _values(rng, current):
     return sorted(out, key=lambda v: (math.isnan(v), v))
 
 
-@pytest.fixture(scope="module")
-def steady_file(tmp_path_factory):
-    path = tmp_path_factory.mktemp("initial") / "steady.h5"
-    rc, err = run_cli(["steady", "--R3", "10", "--T0", "0.1", "--A", "5", "--tf", "0.5",
-                       "--m", "13", "--fixed-step", "--dt", "0.05", "--quiet", "-o", str(path)])
-    assert rc == 0, err
-    return path
-
-
 @pytest.mark.parametrize("key, rng", FUZZED, ids=[k for k, _ in FUZZED])
-def test_a_config_that_passes_gives_jobs_that_are_not_bad_input(key, rng, steady_file,
-                                                               tmp_path, monkeypatch):
+def test_a_config_that_passes_gives_jobs_that_are_not_bad_input(key, rng, tmp_path,
+                                                               monkeypatch):
     passed = 0
     for v in _values(rng, _get(loaded(TINY), key)):
         v = int(v) if rng.integer and math.isfinite(v) else v
@@ -188,7 +171,7 @@ def test_a_config_that_passes_gives_jobs_that_are_not_bad_input(key, rng, steady
             assert "config key " in why, why
             continue
         passed += 1
-        for rc, err in job_exit_statuses(cfg, steady_file, tmp_path, monkeypatch):
+        for rc, err in job_exit_statuses(cfg, tmp_path, monkeypatch):
             assert rc == 0, (key, v, err)
     assert passed, "some probe is a valid config"
 

@@ -12,6 +12,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+from conftest import assert_one_line_error
 
 from solver import cli, files
 from solver import io as sio
@@ -44,15 +45,6 @@ def run_summary(path):
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         rc = cli.main(["summary", str(path)])
     return rc, out.getvalue(), err.getvalue()
-
-
-def assert_one_line_error(rc, err, *needles):
-    assert rc == 2, err
-    assert err.endswith("\n") and err.count("\n") == 1, repr(err)
-    assert err.startswith("error: "), err
-    assert "Traceback" not in err
-    for n in needles:
-        assert n in err, (n, err)
 
 
 @pytest.fixture(scope="module")
@@ -312,11 +304,15 @@ def test_bad_result_files(tmp_path, case):
     assert out == ""
 
 
-def test_check_result_accepts_partial_results():
+def test_check_result_accepts_partial_results_and_still_checks_what_is_there():
     res = fake_result()
     for name in ("p", "gamma", "wall_time", "n_wake"):
         _drop(res, name)
-    check_result(res)
+    assert check_result(res) is res
+    assert "p" not in res.series and "x" in res.series
+    res.series["x"] = res.series["x"][:, :-1]        # what is left is still checked
+    with pytest.raises(ResultFileError, match="dataset x has shape"):
+        check_result(res)
 
 
 def test_summary_subprocess_exit_status(real_file, tmp_path):

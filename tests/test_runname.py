@@ -1,11 +1,10 @@
 """A result must be the run its path names: the tables and --initial refuse a result file
 copied onto another run's path, naming the file and the parameter."""
-import contextlib
-import io as textio
 import shutil
 from pathlib import Path
 
 import pytest
+from conftest import run_cli
 
 from solver import cli
 from solver.runname import mismatch, path_parameters
@@ -14,13 +13,6 @@ from solver.tables import write_runs_table, write_steady_table
 TAG = ("m13_dt0.05_delta0.2_save0.5_steadytf1_bump0.001_ti0.5_tf2_shedsegment_delta0=0.001"
        "_bend0.0001_bendlatch")
 FAST = ["--m", "13", "--fixed-step", "--dt", "0.05", "--save-dt", "0.5", "--quiet"]
-
-
-def run_cli(argv):
-    err = textio.StringIO()
-    with contextlib.redirect_stdout(textio.StringIO()), contextlib.redirect_stderr(err):
-        rc = cli.main([str(a) for a in argv])
-    return rc, err.getvalue()
 
 
 def tack_name(xi):
@@ -32,13 +24,13 @@ def runs(tmp_path_factory):
     """A steady run and tacks at xi = 0 and 0.2, at the workflow's paths."""
     root = tmp_path_factory.mktemp("results") / "runs" / TAG
     steady = root / "steady" / "R1=0.1_R3=10_T0=1_A=5.h5"
-    rc, err = run_cli(["steady", "--R3", "10", "--T0", "1", "--A", "5", "--tf", "1", *FAST,
+    rc, _, err = run_cli(["steady", "--R3", "10", "--T0", "1", "--A", "5", "--tf", "1", *FAST,
                        "-o", steady])
     assert rc == 0, err
     tacks = {}
     for xi in ("0", "0.2"):
         tacks[xi] = root / "tack" / tack_name(xi)
-        rc, err = run_cli(["tack", "--initial", steady, "--R1", "1", "--tack-time", "1",
+        rc, _, err = run_cli(["tack", "--initial", steady, "--R1", "1", "--tack-time", "1",
                            "--xi", xi, "--ti", "0.5", "--tf", "2", *FAST, "-o", tacks[xi]])
         assert rc == 0, err
     return steady, tacks
@@ -83,7 +75,7 @@ def test_initial_must_be_the_run_its_path_names(runs, tmp_path):
     fake.parent.mkdir(parents=True)
     shutil.copy(steady, fake)
     out = tmp_path / "t.h5"
-    rc, err = run_cli(["tack", "--initial", fake, "--R1", "1", "--tack-time", "1",
+    rc, _, err = run_cli(["tack", "--initial", fake, "--R1", "1", "--tack-time", "1",
                        "--ti", "0.5", "--tf", "2", *FAST, "-o", out])
     assert rc == 2 and err.startswith("error: --initial:") and err.count("\n") == 1, err
     assert "A: the path says 10.0, the file 5.0" in err and not out.exists()
@@ -95,7 +87,7 @@ def test_initial_must_be_the_run_its_path_names(runs, tmp_path):
 def test_a_tack_output_path_must_name_this_run(runs, tmp_path, name, flag):
     steady, _ = runs
     out = tmp_path / "runs" / TAG / "tack" / name
-    rc, err = run_cli(["tack", "--initial", steady, "--R1", "1", "--tack-time", "1",
+    rc, _, err = run_cli(["tack", "--initial", steady, "--R1", "1", "--tack-time", "1",
                        "--ti", "0.5", "--tf", "2", *FAST, "-o", out])
     assert rc == 2 and err.startswith("error: -o:") and f"{flag}: the path says" in err, err
     assert not (tmp_path / "runs").exists()

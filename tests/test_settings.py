@@ -124,3 +124,30 @@ def test_the_model_in_words():
     assert numerics.model_text(1e-4, True, t_bend=16.25) == (
         "R2 = 0.0001 from the first compressed step (t = 16.25)")
     assert numerics.model_text(1e-4, True, t_bend=float("nan")).endswith("(never compressed)")
+
+
+@pytest.mark.slow
+def test_a_run_by_hand_at_the_solver_defaults_is_the_pipelines_bitwise(tmp_path):
+    """A steady shape and a tack run with no numerics flags are, to the last bit, those run
+    with the flags the workflow passes for the paper preset (`cli_args`); only the command
+    line differs."""
+    from conftest import run_cli
+    from solver import io as sio
+
+    preset = numerics.cli_args(
+        yaml.safe_load((REPO / "config/config.yaml").read_text())["numerics"])
+    shape = ["--R3", "10", "--T0", "0.1", "--A", "10", "--tf", "3", "--quiet"]
+    tack = ["--R1", "10", "--tack-time", "10", "--xi", "-0.2", "--ti", "1", "--tf", "14",
+            "--quiet"]
+    out = {}
+    for name, flags in (("hand", []), ("pipeline", preset)):
+        steady = tmp_path / f"{name}_steady.h5"
+        out[name] = tmp_path / f"{name}_tack.h5"
+        for argv in (["steady", *shape, *flags, "-o", steady],
+                     ["tack", "--initial", steady, *tack, *flags, "-o", out[name]]):
+            rc, _, err = run_cli(argv)
+            assert rc == 0, err
+        assert sio.differences(tmp_path / "hand_steady.h5" if name == "pipeline" else steady,
+                               steady, ignore=sio.RUN_ATTRS) == []
+    assert sio.differences(out["hand"], out["pipeline"], ignore=sio.RUN_ATTRS) == []
+    assert sio.read_attrs(out["hand"])["R2"] == 1e-4
