@@ -283,7 +283,7 @@ def make_result(kind="tack", t_f=300.0, amp=lambda t: -0.3 + 0 * t, status="comp
     return Result(attrs=attrs, alpha=chebyshev.nodes(M), series=series)
 
 
-BASE_KEYS = {"status", "t_reached", "y_defl", "lift", "drag", "lift_noLES", "drag_noLES",
+BASE_KEYS = {"model", "status", "t_reached", "y_defl", "lift", "drag", "lift_noLES", "drag_noLES",
              "kappa_bar", "prox_min", "tension_min", "turn_max", "self_gap_min"}
 TACK_KEYS = {"y_dist", "t1", "t2", "t3", "flip", "oscillation", "oscillating"}
 

@@ -10,8 +10,9 @@ from solver import cli
 from solver.runname import mismatch, path_parameters
 from solver.tables import write_runs_table, write_steady_table
 
-TAG = ("m13_dt0.05_delta0.2_save0.5_steadytf1_bump0.001_ti0.5_tf2_shedsegment_delta0=0.001"
-       "_bend0.0001_bendlatch")
+#: The run folder of the paper's membrane (R2 = 0), and of the solver's default model.
+PAPER_TAG = "m13_dt0.05_delta0.2_save0.5_steadytf1_bump0.001_ti0.5_tf2_shedsegment_delta0=0.001"
+TAG = PAPER_TAG + "_bend0.0001_bendlatch"
 FAST = ["--m", "13", "--fixed-step", "--dt", "0.05", "--save-dt", "0.5", "--quiet"]
 
 
@@ -42,7 +43,7 @@ def test_the_workflow_paths_say_what_the_files_say(runs):
         "R1": 1.0, "R3": 10.0, "T0": 1.0, "A": 5.0, "tack_time": 1.0, "xi": 0.2, "sigma": 0.0,
         "chord": 2.0, "m": 13.0, "dt": 0.05, "delta": 0.2, "save_dt": 0.5, "t_i": 0.5,
         "t_f": 2.0, "shedding": "segment", "delta0": 0.001, "fixed_step": 1, "absorb": 0.0,
-        "R2": 0.0, "wrinkling": 0, "bend_latch": 0}
+        "R2": 1e-4, "wrinkling": 0, "bend_latch": 1}
     assert path_parameters(steady, "steady")["t_f"] == 1.0
     assert path_parameters("elsewhere/tack.h5", "tack") == {}
 
@@ -103,7 +104,7 @@ def test_mismatch_compares_numbers_and_words():
 
 
 def test_the_treatment_tags_are_compared_and_default_to_off():
-    plain = Path("r") / TAG / "tack" / tack_name("0")
+    plain = Path("r") / PAPER_TAG / "tack" / tack_name("0")
     attrs = dict(path_parameters(plain, "tack"))
     assert attrs["absorb"] == 0.0 and attrs["wrinkling"] == 0 and attrs["R2"] == 0.0
     assert attrs["bend_latch"] == 0
@@ -111,12 +112,12 @@ def test_the_treatment_tags_are_compared_and_default_to_off():
     old = {k: v for k, v in attrs.items() if k not in ("absorb", "R2", "wrinkling", "bend_latch")}
     assert mismatch(plain, old, "tack") is None
     assert "wrinkling" in mismatch(plain, attrs | {"wrinkling": 1}, "tack")
-    treated = Path("r") / (TAG + "_absorb0.5_bend1e-05_wrinkling") / "tack" / tack_name("0")
+    treated = Path("r") / (PAPER_TAG + "_absorb0.5_bend1e-05_wrinkling") / "tack" / tack_name("0")
     said = path_parameters(treated, "tack")
     assert said["absorb"] == 0.5 and said["wrinkling"] == 1 and said["R2"] == 1e-05
     assert "absorb" in mismatch(treated, attrs | {"wrinkling": 1, "R2": 1e-05}, "tack")
     assert "R2" in mismatch(treated, attrs | {"wrinkling": 1, "absorb": 0.5}, "tack")
-    latched = Path("r") / (TAG + "_bend0.0001_bendlatch") / "tack" / tack_name("0")
+    latched = Path("r") / TAG / "tack" / tack_name("0")
     said = path_parameters(latched, "tack")
     assert said["R2"] == 1e-4 and said["bend_latch"] == 1
     assert mismatch(latched, attrs | {"R2": 1e-4, "bend_latch": True}, "tack") is None

@@ -468,7 +468,7 @@ BAD = [
     (("numerics", "dt"), 0, "dt"),
     (("numerics", "delta"), "0.2", "delta"),
     (("numerics", "mm"), 33, "mm"),                   # unknown key
-    (("numerics", "save_dt"), KeyError, "save_dt"),   # missing key
+    (("steady", "R1"), KeyError, "R1"),               # missing key (numerics: defaults)
     (("tack", "t_f"), -5, "t_f"),
     (("tack", "t_i"), None, "t_i"),
     (("steady", "bump"), 0.5, "bump"),
@@ -579,12 +579,12 @@ def test_run_names_are_parameter_functions():
 
 
 def test_shedding_model_names_its_own_run_folder():
-    n = dict(m=49, dt=0.01, delta=0.2, save_dt=0.1, fixed_step=True)
+    n = dict(m=49, dt=0.01, delta=0.2, save_dt=0.1, fixed_step=True, R2=0.0, bend_latch=False)
     steady, tack = {"tf": None, "bump": 1e-3}, {"t_i": 5, "t_f": 500}
-    point = rs.numerics_tag(n, steady, tack)
-    assert rs.numerics_tag(dict(n, shedding="point"), steady, tack) == point
+    point = rs.numerics_tag(dict(n, shedding="point"), steady, tack)
     segment = rs.numerics_tag(dict(n, shedding="segment", delta0=0.001), steady, tack)
     assert segment == point + "_shedsegment_delta0=0.001"
+    assert rs.numerics_tag(n, steady, tack) == segment      # the default model
     # the segment model's blob floor is part of it; the point model does not use it
     assert rs.numerics_tag(dict(n, shedding="segment", delta0=0.0), steady, tack) != segment
     assert rs.numerics_tag(dict(n, shedding="point", delta0=0.0), steady, tack) == point
