@@ -6,9 +6,10 @@
 preset: paper
 results_dir: results
 
-# Numerical resolution, passed to every solver run (--m --dt --delta --save-dt).
-# The paper's method (JFM 2020) does not state them; the values come from the convergence
-# study of docs/convergence.md.
+# The membrane model and the numerical resolution, stated to every solver run as flags
+# (--m, --rtol, ..., --R2, --bend-latch). These are the solver's own defaults (docs/model.md):
+# the paper's method (JFM 2020) does not state them; the resolution comes from the
+# convergence study of docs/convergence.md. Every key: config/README.md.
 numerics:
   m: 49          # Chebyshev-Lobatto nodes (docs/convergence.md)
   fixed_step: false  # error-controlled steps (docs/convergence.md); true: constant steps dt

@@ -1,4 +1,5 @@
-# The part of the paper sweep where runs fail at the default (tack time 10, R1 >= 10):
+# The part of the paper sweep where the membrane is compressed and runs may fail (tack time
+# 10, R1 >= 10):
 # 108 runs from 18 steady shapes, for docs/failures.md. Use with the paper preset:
 #   python3 -m snakemake -j2 sweep --configfile config/failing.yaml
 #   python3 -m snakemake -j2 sweep --configfile config/failing.yaml config/wrinkling.yaml

@@ -350,7 +350,7 @@ def differences(a, b, ignore=()):
     NONDETERMINISTIC) and attribute names (but `ignore`); [] when the two are the same run."""
     da, aa = contents(a)
     db, ab = contents(b)
-    out = sorted(set(da) ^ set(db)) + sorted(set(aa) ^ set(ab) - set(ignore))
+    out = sorted(set(da) ^ set(db)) + sorted((set(aa) ^ set(ab)) - set(ignore))
     for name in sorted(set(da) & set(db) - NONDETERMINISTIC):
         x, y = da[name], db[name]
         if x.dtype != y.dtype or x.shape != y.shape or not np.array_equal(

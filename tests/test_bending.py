@@ -112,8 +112,8 @@ def test_a_heavy_membrane_that_folds_without_bending_rigidity_runs_on_with_it():
     until the membrane passes through itself (docs/failures.md), runs on with R2 = 1e-4,
     its total circulation zero to round-off."""
     runs, steady = {}, {}
-    for key, num in ((0.0, Numerics()), (1e-4, Numerics(R2=1e-4)),
-                     ("latched", Numerics(R2=1e-4, bend_latch=True))):
+    for key, num in ((0.0, Numerics(R2=0.0)), (1e-4, Numerics(R2=1e-4, bend_latch=False)),
+                     ("latched", Numerics())):
         steady[key] = simulate_steady(10.0, 0.1, 5.0, numerics=num, progress=False)
         runs[key] = simulate_tack(steady[key], 100.0, 10.0, xi=0.2, tf=16.0, numerics=num,
                                   progress=False)
