@@ -311,10 +311,11 @@ def check_result(res, path="result"):
 # ---- comparing two result files -------------------------------------------------------------
 #: Datasets that differ between two runs of the same command (the wall clock).
 NONDETERMINISTIC = {"wall_time"}
-#: Attributes that differ when the repository got a commit between two runs, or when the
-#: command line differs (the same run computed by hand and by the workflow).
+#: Attributes that differ when the repository got a commit between two runs (the commit,
+#: and the package version, which counts commits), and when the command line differs (the
+#: same run computed by hand and by the workflow).
 COMMIT_ATTRS = {"@git_commit", "provenance@git_commit", "provenance@git_dirty",
-                "provenance@attrs_sha256"}
+                "provenance@attrs_sha256", "@version", "provenance@package"}
 RUN_ATTRS = COMMIT_ATTRS | {"provenance@argv", "@initial"}
 
 
