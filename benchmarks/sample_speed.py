@@ -10,9 +10,10 @@ run, then the median and mean wall time of each mode; with --write, puts the tab
 docs/performance.md.
 
     python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed bending]
-        [--rtols 3e-5 1e-4] [--write]
+        [--rtols 3e-5 1e-4] [--write] [--json FILE]
 """
 import argparse
+import json
 import os
 import sys
 import time
@@ -50,6 +51,8 @@ def main():
                     help="the bending mode once per local error tolerance rtol (atol = rtol / 10; "
                          "default: the default rtol only)")
     ap.add_argument("--write", action="store_true", help="write the table into docs/performance.md")
+    ap.add_argument("--json", help="also write every mode's numerics and wall times to this JSON "
+                                   "file (benchmarks/headline.py reads the default's from it)")
     args = ap.parse_args()
     modes = {m: num for m, num in MODES.items() if m.split()[0] in args.modes}
     if args.rtols and "bending" in args.modes:
@@ -89,6 +92,10 @@ def main():
         lines.append(f"- {mode}: median {np.median(w):.2f} s, mean {np.mean(w):.2f} s, "
                      f"total {np.sum(w):.0f} s over {len(w)} runs")
     print("\n".join(lines[-len(walls):]))
+    if args.json:
+        Path(args.json).write_text(json.dumps(dict(machine=machine(), tf=args.tf, modes=[
+            dict(name=mode, numerics=dict(R2=num.R2, bend_latch=num.bend_latch, rtol=num.rtol),
+                 walls=walls[mode]) for mode, num in modes.items()]), indent=1))
     if args.write:
         write_block(Path(__file__).resolve().parents[1] / "docs" / "performance.md",
                     "sample_speed", "\n".join(lines))

@@ -22,10 +22,11 @@ difference to the run at twice its step (printed). Every run starts from the sam
 shape (computed once at the default numerics, with the bending rigidity --R2). Writes
 docs/work_precision.png and prints markdown tables (docs/convergence.md).
 
-    python benchmarks/work_precision.py [--cases abcde] [--quick] [--R2 1e-4]
-        [--methods adaptive] [--rtols 1e-3 3e-4 1e-4]
+    python benchmarks/work_precision.py [--cases abcde] [--quick] [--R2 1e-4] [--bend-latch]
+        [--methods adaptive] [--rtols 1e-3 3e-4 1e-4] [--json FILE]
 """
 import argparse
+import json
 import os
 import sys
 import time
@@ -34,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _machine import print_machine  # noqa: E402
+from _machine import machine, print_machine  # noqa: E402
 from marginal_dt import flip_time  # noqa: E402
 
 from solver import diagnostics as dg  # noqa: E402
@@ -60,20 +61,22 @@ def fixed(dt, shedding, **kw):
     return Numerics(fixed_step=True, dt=dt, shedding=shedding, **kw)
 
 
-def methods(quick, R2=0.0, kinds=KINDS, rtols=None):
-    """(kind, label, Numerics) of every method of the study, with bending rigidity R2."""
+def methods(quick, R2=0.0, kinds=KINDS, rtols=None, latch=False):
+    """(kind, label, Numerics) of every method of the study, with bending rigidity R2 (acting
+    from the first compressed step on if `latch`)."""
     dts = (0.02, 0.01) if quick else (0.02, 0.01, 0.005)
     if rtols is None:
         rtols = (1e-3, 1e-4) if quick else (1e-3, 1e-4, Numerics().rtol, 1e-5, 3e-6, 1e-6)
     rtols = sorted(set(rtols), reverse=True)
-    out = [("fixed point", f"dt={dt:g}", fixed(dt, "point", R2=R2)) for dt in dts]
-    out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment", R2=R2)) for dt in dts]
-    out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r, R2=R2)) for r in rtols]
+    model = dict(R2=R2, bend_latch=latch)
+    out = [("fixed point", f"dt={dt:g}", fixed(dt, "point", **model)) for dt in dts]
+    out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment", **model)) for dt in dts]
+    out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r, **model)) for r in rtols]
     return [row for row in out if row[0] in kinds]
 
 
-def reference_numerics(dt, R2=0.0):
-    return fixed(dt, "segment", R2=R2)
+def reference_numerics(dt, R2=0.0, latch=False):
+    return fixed(dt, "segment", R2=R2, bend_latch=latch)
 
 
 def wagner(num, A_deg=2.0, t_end=20.0):
@@ -123,11 +126,15 @@ def main():
                     help="which methods to run (default all: fixed point, fixed segment, adaptive)")
     ap.add_argument("--rtols", nargs="+", type=float,
                     help="tolerances of the adaptive runs (default 1e-3 1e-4 3e-5 1e-5 3e-6 1e-6)")
+    ap.add_argument("--bend-latch", action="store_true",
+                    help="R2 acts from a run's first compressed step on (the presets), not throughout")
+    ap.add_argument("--json", help="also write the rows to this JSON file (benchmarks/headline.py "
+                                   "reads the flip-time error of case (c) from it)")
     args = ap.parse_args()
     kinds = [k for k in KINDS if k.split()[-1] in args.methods]
-    study = methods(args.quick, args.R2, kinds, args.rtols)
+    study = methods(args.quick, args.R2, kinds, args.rtols, args.bend_latch)
     print_machine()
-    print(f"bending rigidity R2 = {args.R2:g}")
+    print(f"bending rigidity R2 = {args.R2:g}" + (", latched" if args.bend_latch else ""))
     results = {}
     for case in args.cases:
         print(f"\n### {TITLES[case]}\n", flush=True)
@@ -135,14 +142,15 @@ def main():
         if case == "a":
             for kind, label, num in study:
                 q = wagner(num)
+                q["rtol"] = num.rtol if kind == "adaptive" else None
                 rows.append((kind, label, q["wall"], q["err"], q))
         else:
             p = TACKS[case]
-            steady = simulate_steady(p["R3"], p["T0"], p["A"], numerics=Numerics(R2=args.R2),
-                                     progress=False)
+            steady = simulate_steady(p["R3"], p["T0"], p["A"], progress=False,
+                                     numerics=Numerics(R2=args.R2, bend_latch=args.bend_latch))
             dt_ref = DT_REF[case]
-            ref = tack(case, reference_numerics(dt_ref, args.R2), steady)
-            ref2 = tack(case, reference_numerics(2 * dt_ref, args.R2), steady)
+            ref = tack(case, reference_numerics(dt_ref, args.R2, args.bend_latch), steady)
+            ref2 = tack(case, reference_numerics(2 * dt_ref, args.R2, args.bend_latch), steady)
             print(f"reference dt = {dt_ref:g}: wall {ref['wall']:.1f} s, status {ref['status']}, "
                   f"t_reached {ref['t_reached']:.2f}, y_dist {ref['y_dist']:.6g}, t_cross "
                   f"{ref['t_cross']:.4f}, lift(t_f) {ref['lift']:.6g}; its uncertainty "
@@ -150,6 +158,7 @@ def main():
                   flush=True)
             for kind, label, num in study:
                 q = tack(case, num, steady)
+                q["rtol"] = num.rtol if kind == "adaptive" else None
                 rows.append((kind, label, q["wall"], error(case, q, ref), q))
         print("| method | setting | wall s | steps | error | status |")
         print("|---|---|---|---|---|---|")
@@ -157,6 +166,13 @@ def main():
             print(f"| {kind} | {label} | {wall:.2f} | {q['steps']} | {err:.2e} | {q['status']} |",
                   flush=True)
         results[case] = rows
+    if args.json:
+        cases = {c: [dict(kind=k, label=lab, rtol=q["rtol"],
+                          wall=w, error=e, steps=int(q["steps"]), status=q["status"])
+                     for k, lab, w, e, q in rows] for c, rows in results.items()}
+        Path(args.json).write_text(json.dumps(dict(
+            machine=machine(), model=dict(R2=args.R2, bend_latch=args.bend_latch),
+            cases=cases), indent=1))
     plot(results, args.plot)
 
 

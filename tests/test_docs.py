@@ -124,3 +124,67 @@ def test_write_block_replaces_only_its_block(tmp_path):
     with pytest.raises(SystemExit, match="no block"):
         m.write_block(doc, "z", "text")
     assert "cores" in m.machine() and "numba" in m.machine()
+
+
+# --- headline numbers: docs/numbers.md (benchmarks/headline.py) and every quote of it --------
+
+NUMBERS = ROOT / "docs" / "numbers.md"
+QUOTE = re.compile(r"\[([^\]]+)\]\(((?:\.\./)?(?:docs/)?numbers\.md)#([\w-]+)\)")
+QUOTING = [ROOT / "README.md", ROOT / "config" / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+
+
+def _number_rows(text):
+    """anchor -> value of each row of a numbers.md text."""
+    rows = {}
+    for line in text.splitlines():
+        m = re.match(r'\| <a id="([\w-]+)"></a>`[\w-]+` \| [^|]* \| ([^|]+) \|', line)
+        if m:
+            assert m.group(1) not in rows, f"anchor {m.group(1)} twice"
+            rows[m.group(1)] = m.group(2).strip()
+    return rows
+
+
+def _quote_errors(text, rows):
+    """Quotes of numbers.md in `text` whose anchor is not a row or whose text lacks its value."""
+    errors = []
+    for shown, _, anchor in QUOTE.findall(text):
+        if anchor not in rows:
+            errors.append(f"#{anchor}: no such row")
+        elif rows[anchor] not in " ".join(shown.split()):
+            errors.append(f"[{shown}](#{anchor}): the row says {rows[anchor]!r}")
+    return errors
+
+
+def test_quoted_numbers_agree_with_numbers_md():
+    rows = _number_rows(NUMBERS.read_text())
+    assert len(rows) >= 15
+    quoted = set()
+    for path in QUOTING:
+        text = path.read_text()
+        assert _quote_errors(text, rows) == [], path.relative_to(ROOT)
+        quoted |= {a for _, _, a in QUOTE.findall(text)}
+        # a link into numbers.md that the pattern does not read would escape the check
+        assert text.count("numbers.md#") == len(QUOTE.findall(text)), path.relative_to(ROOT)
+    assert {"paper-build", "sweep-failed", "paper-check", "sample-median"} <= quoted
+    assert len(quoted) >= 10
+
+
+def test_a_wrong_quote_is_caught():
+    rows = _number_rows('| <a id="x"></a>`x` | a number | 945 s | a build |\n')
+    assert rows == {"x": "945 s"}
+    assert _quote_errors("took [945 s](docs/numbers.md#x)", rows) == []
+    assert _quote_errors("took [946 s](docs/numbers.md#x)", rows) != []
+    assert _quote_errors("took [945 s](numbers.md#y)", rows) != []
+
+
+def test_numbers_md_is_written_by_headline():
+    spec = importlib.util.spec_from_file_location("_headline", ROOT / "benchmarks" / "headline.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    text = mod.render([("a-b", "what", "1.5 s", "src")], ["none"], ["RESULTS"])
+    assert _number_rows(text) == {"a-b": "1.5 s"}
+    assert NUMBERS.read_text().startswith(text.split("Command:")[0])
+    assert mod.minsec(945) == "15 min 45 s"
+    ref = dict(R2=1e-4, bend_latch=True, rtol=3e-4)
+    assert mod.same_model(dict(R2=1e-4, bend_latch=True, rtol=3e-4), ref)
+    assert not mod.same_model(dict(R2=1e-4, bend_latch=False, rtol=3e-4), ref)
