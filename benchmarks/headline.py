@@ -49,6 +49,12 @@ def same_model(num, ref):
             and math.isclose(float(num["rtol"]), float(ref["rtol"])))
 
 
+def spread(values):
+    """'lo-hi' of finite values to 2 decimals, or one value when they agree."""
+    lo, hi = f"{np.nanmin(values):.2f}", f"{np.nanmax(values):.2f}"
+    return lo if lo == hi else f"{lo}-{hi}"
+
+
 def minsec(s):
     m, s = divmod(round(s), 60)
     return f"{m} min {s} s"
@@ -123,13 +129,18 @@ def paper_rows(res):
     ratio = t1["mean_y_dist"] / t1["paper_mean_y_dist"]
     never = (t1["paper_pct_flipped"] == 0) & (t1["pct_flipped"] == 0)
     rows.append(("ydist-factor-never", "y_dist factor, cells that never flip (ours and paper)",
-                 f"{ratio[never].min():.2f}-{ratio[never].max():.2f}",
+                 spread(ratio[never]),
                  t1src + f", {int(never.sum())} cells"))
     lettered = t1["letter"].fillna("").astype(str).str.len() > 0
     rows.append(("ydist-factor-lettered", "y_dist factor, the paper's lettered cells (A-H)",
-                 f"{ratio[lettered].min():.2f}-{ratio[lettered].max():.2f}",
+                 spread(ratio[lettered]),
                  t1src + f", {int(lettered.sum())} cells"))
     flips = t1["pct_flipped"] - t1["paper_pct_flipped"]
+    done = runs[runs["status"] == "completed"]
+    rows.append(("self-gap-min", "smallest distance of a completed tack's membrane to itself, "
+                 "over every saved step (panel lengths)",
+                 f"{pd.to_numeric(done['self_gap_min']).min():.2f} panel lengths",
+                 rsrc + " `self_gap_min`"))
     rows.append(("table1-pct-diff", "largest difference of % flipped in a Table I cell",
                  f"{flips.abs().max():.1f} points", t1src.replace("mean y_dist", "% flipped")))
     sel = np.ones(len(runs), bool)

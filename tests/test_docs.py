@@ -185,6 +185,7 @@ def test_numbers_md_is_written_by_headline():
     assert _number_rows(text) == {"a-b": "1.5 s"}
     assert NUMBERS.read_text().startswith(text.split("Command:")[0])
     assert mod.minsec(945) == "15 min 45 s"
+    assert mod.spread([2.001, 1.999]) == "2.00" and mod.spread([1.76, 2.01]) == "1.76-2.01"
     ref = dict(R2=1e-4, bend_latch=True, rtol=3e-4)
     assert mod.same_model(dict(R2=1e-4, bend_latch=True, rtol=3e-4), ref)
     assert not mod.same_model(dict(R2=1e-4, bend_latch=False, rtol=3e-4), ref)
