@@ -189,3 +189,25 @@ def test_numbers_md_is_written_by_headline():
     ref = dict(R2=1e-4, bend_latch=True, rtol=3e-4)
     assert mod.same_model(dict(R2=1e-4, bend_latch=True, rtol=3e-4), ref)
     assert not mod.same_model(dict(R2=1e-4, bend_latch=False, rtol=3e-4), ref)
+
+
+def test_interfaces_cli_usage_is_true():
+    """Every flag of the CLI usage in docs/interfaces.md is a flag of its subcommand, and
+    `--dt` appears only with `--fixed-step` (without it, the call exits 2)."""
+    text = (ROOT / "docs" / "interfaces.md").read_text().split("## Solver CLI")[1].split("\n## ")[0]
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
+    flags = {name: {o for a in p._actions for o in a.option_strings}
+             for name, p in sub.choices.items()}
+    numerics = re.search(r"NUMERICS, each optional.*?exit 2\)", text, re.S).group(0)
+    lines = re.findall(r"^python -m solver (\w+) (.*)$", text, re.M)
+    assert {c for c, _ in lines} >= {"steady", "tack", "summary", "batch"}
+    for cmd, rest in lines:
+        if cmd in ("steady", "tack"):
+            rest = rest.replace("[NUMERICS]", numerics)
+            used = set(re.findall(r"(?<![\w-])--[a-zA-Z][\w-]*", rest))
+            assert used and used <= flags[cmd], (cmd, used - flags[cmd])
+            for group in re.findall(r"\[([^\]]*)\]", rest):
+                if re.search(r"--dt\b(?!-)", group):
+                    assert "--fixed-step" in group, group
+    assert "--fixed-step --dt DT" in numerics
