@@ -74,7 +74,7 @@ def paper_rows(res):
     """Rows from the paper build: time, cost, counts, paper check, y_dist factor, fig. 7(c)."""
     import pandas as pd
 
-    from solver.tables import paper_check
+    from solver.tables import groups, paper_check
 
     rows = []
     paper_end = (res / "benchmarks" / "paper_check.tsv").stat().st_mtime
@@ -95,7 +95,7 @@ def paper_rows(res):
     rows.append(("paper-tacks", "tack runs of the paper preset", f"{len(runs)} tacks", rsrc))
     rows.append(("paper-steady", "steady shapes of the paper preset", f"{len(steady)} steady shapes",
                  f"`{res.name}/tables/steady.csv`"))
-    sweep = runs[runs["sweep"].astype(str).str.lower() == "true"]
+    sweep = groups.sweep(runs)
     rows.append(("sweep-runs", "sweep runs", f"{len(sweep)} sweep runs", rsrc))
     failed = sweep[sweep["status"] == "failed"]
     rows.append(("sweep-failed", "sweep runs that stop (status failed)", f"{len(failed)} failed",
@@ -108,7 +108,7 @@ def paper_rows(res):
     cross = failed["status_reason"].astype(str).str.contains("crosses itself").sum()
     rows.append(("sweep-failed-crossing", "of them, stopped because the membrane crosses itself",
                  f"{cross} of {len(failed)}", rsrc + " `status_reason`"))
-    others = runs[(runs["sweep"].astype(str).str.lower() != "true") & (runs["status"] == "failed")]
+    others = runs[~groups.truthy(runs["sweep"]).to_numpy() & (runs["status"] == "failed").to_numpy()]
     rows.append(("other-failed", "overshoot, slack and figure-only runs that stop",
                  f"{len(others)} failed", rsrc))
     bend = runs[np.isfinite(pd.to_numeric(runs["t_bend"], errors="coerce"))]
@@ -132,7 +132,7 @@ def paper_rows(res):
                  spread(ratio[never]),
                  t1src + f", {int(never.sum())} cells"))
     lettered = t1["letter"].fillna("").astype(str).str.len() > 0
-    rows.append(("ydist-factor-lettered", "y_dist factor, the paper's lettered cells (A-H)",
+    rows.append(("ydist-factor-lettered", "y_dist factor, the paper's lettered cells of Table I",
                  spread(ratio[lettered]),
                  t1src + f", {int(lettered.sum())} cells"))
     flips = t1["pct_flipped"] - t1["paper_pct_flipped"]
@@ -148,7 +148,7 @@ def paper_rows(res):
         sel &= np.isclose(runs[k].astype(float), v)
     sel &= np.isclose(runs["sigma"].astype(float), 0) & np.isclose(runs["chord"].astype(float), 2)
     r = runs[sel].iloc[0]
-    osc = "oscillating" if str(r["oscillating"]).lower() == "true" else "not oscillating"
+    osc = "oscillating" if groups.truthy(runs[sel]["oscillating"]).iloc[0] else "not oscillating"
     rows.append(("fig07c", "fig. 7(c)'s run (R1 = 100, R3 = 100, T0 = 0.01, A = 5, xi = -0.2)",
                  f"{r['status']} at t = {r['t_reached']:g}, {r['flip']}, {osc}", rsrc))
     return rows
