@@ -211,3 +211,31 @@ def test_interfaces_cli_usage_is_true():
                 if re.search(r"--dt\b(?!-)", group):
                     assert "--fixed-step" in group, group
     assert "--fixed-step --dt DT" in numerics
+
+
+def _slug(heading):
+    """GitHub's anchor of a markdown heading."""
+    s = re.sub(r"[^\w\- ]", "", heading.strip().lower())
+    return s.replace(" ", "-")
+
+
+def test_links_between_pages_land_on_a_heading():
+    """Every `page.md#anchor` link of the README and docs names a heading (or an `<a id>`) of
+    that page, so that moving sections between pages cannot leave a link dangling."""
+    anchors = {}
+    for page in [ROOT / "README.md", ROOT / "config" / "README.md", *(ROOT / "docs").glob("*.md")]:
+        text = page.read_text()
+        seen, names = {}, set(re.findall(r'<a id="([\w-]+)"></a>', text))
+        for h in re.findall(r"^#+ (.*)$", re.sub(r"```.*?```", "", text, flags=re.S), re.M):
+            base = _slug(h)
+            n = seen.get(base, 0)
+            names.add(base if n == 0 else f"{base}-{n}")
+            seen[base] = n + 1
+        anchors[page.resolve()] = names
+    bad = []
+    for page in anchors:
+        for target, anchor in re.findall(r"\]\(([^)#\s]*)#([^)\s]+)\)", page.read_text()):
+            dest = (page.parent / target).resolve() if target else page
+            if dest in anchors and anchor not in anchors[dest]:
+                bad.append(f"{page.relative_to(ROOT)}: {target}#{anchor}")
+    assert bad == []
