@@ -1,7 +1,8 @@
 """Benchmark: wall time of a whole Snakemake target, and the cost of its jobs by kind.
 
     python benchmarks/pipeline.py [--configfile config/quick.yaml] [-j 2] [--target all]
-                                  [--results-dir DIR] [--no-run] [--write-docs]
+                                  [--results-dir DIR] [--no-run [--until-paper-check]]
+                                  [--write-docs]
 
 Runs `python3 -m snakemake -j J TARGET [--configfile ...]` (skipped with --no-run), then
 sums the `benchmark:` files under the preset's results_dir (or --results-dir) by kind of job:
@@ -124,11 +125,13 @@ def compilation(res, jobs):
     return total, n
 
 
-def table(res, jobs_n, target, wall=None, since=None):
+def table(res, jobs_n, target, wall=None, since=None, until=None):
     """Markdown rows by kind, then Snakemake and idle cores and numba compilation. `wall`:
     the measured wall of the build (else the span of its benchmark files); `since`: the
-    build's start (epoch s), so that jobs of earlier builds are left out of the last two."""
-    by_kind = {kind: jobs_of(res, kind) for kind in KINDS}
+    build's start (epoch s), so that jobs of earlier builds are left out of the last two;
+    `until` (epoch s): jobs that ended later (a later build in the same folder) are left out."""
+    by_kind = {kind: [j for j in jobs_of(res, kind) if until is None or j.end <= until]
+               for kind in KINDS}
     every = [j for js in by_kind.values() for j in js if since is None or j.end >= since]
     if wall is None and every:
         wall = max(j.end for j in every) - min(j.end - j.wall for j in every)
@@ -167,6 +170,9 @@ def main():
     p.add_argument("--results-dir", default=None,
                    help="results_dir to build and summarise (default: the preset's)")
     p.add_argument("--no-run", action="store_true", help="only summarise existing benchmark files")
+    p.add_argument("--until-paper-check", action="store_true",
+                   help="with --no-run: leave out jobs that ended after the build's paper check "
+                        "(a flip map built later in the same results_dir)")
     p.add_argument("--write-docs", action="store_true",
                    help="write the table into docs/performance.md (block pipeline_<preset>)")
     args = p.parse_args()
@@ -183,7 +189,8 @@ def main():
     flags = "".join(f" {flag} {value}" for flag, value in (
         ("--configfile", args.configfile), ("-j", args.jobs), ("--target", args.target),
         ("--results-dir", args.results_dir)) if value is not None)
-    lines = [f"`python benchmarks/pipeline.py{flags}{' --no-run' if args.no_run else ''}` "
+    opts = (" --no-run" if args.no_run else "") + (" --until-paper-check" if until else "")
+    lines = [f"`python benchmarks/pipeline.py{flags}{opts}` "
              f"on {machine()}:", ""]
     wall = since = None
     if not args.no_run:
@@ -191,7 +198,10 @@ def main():
         t0 = time.perf_counter()
         subprocess.run(cmd, cwd=ROOT, check=True)
         wall = time.perf_counter() - t0
-    rows, wall = table(res, args.jobs, args.target, wall, since)
+    until = None
+    if args.until_paper_check:
+        until = (res / "benchmarks" / "paper_check.tsv").stat().st_mtime + 1
+    rows, wall = table(res, args.jobs, args.target, wall, since, until)
     if since is not None:
         lines += [f"Wall time of `{' '.join(['snakemake'] + cmd[3:])}`: {wall:.0f} s; core "
                   f"time {wall * args.jobs:.0f} s on {args.jobs} cores.", ""]

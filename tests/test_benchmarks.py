@@ -125,3 +125,23 @@ def test_records_cost_times_every_record(capsys):
     for label in ("one time step", "proximity record", "fold record", "free-sheet snapshot",
                   "self-crossing check", "absorption check"):
         assert label in out
+
+
+def test_a_build_after_the_paper_check_is_left_out(tmp_path):
+    """pipeline.table(until=...) and headline.py count the paper build alone when a flip map
+    was built later in the same results_dir, and headline.py counts the later jobs apart."""
+    pl, hl = _benchmark("pipeline"), _benchmark("headline")
+    res, t = tmp_path / "results", 1.0e9
+    steady = res / "benchmarks" / "runs" / "TAG" / "steady"
+    _bench_file(steady / "a.h5.tsv", 10, t + 10)
+    _bench_file(res / "benchmarks" / "paper_check.tsv", 1, t + 50)
+    _bench_file(steady / "b.h5.tsv", 7, t + 100)              # the flip map's scan shape
+    _bench_file(res / "benchmarks" / "flipmap" / "A_T0" / "p0.tsv", 20, t + 130)
+    rows, wall = pl.table(res, 2, "all", until=t + 51)
+    by = {r.split(" | ")[0][2:]: r for r in rows[2:]}
+    assert by["steady"].startswith("| steady | 1 | 1 | 10 s |") and wall == pytest.approx(50)
+    rows, wall = pl.table(res, 2, "all")
+    assert wall == pytest.approx(130)
+    later = hl.later_jobs(res)
+    assert sorted(j.path.name for j in later) == ["b.h5.tsv", "p0.tsv"]
+    assert hl.span(later) == pytest.approx(130 - 93)
