@@ -149,6 +149,9 @@ def paper_rows(res):
     rows.append(("ydist-factor-lettered", "y_dist factor, the paper's lettered cells of Table I",
                  spread(ratio[lettered]),
                  t1src + f", {int(lettered.sum())} cells"))
+    always = (t1["paper_pct_flipped"] == 100) & (t1["pct_flipped"] == 100)
+    rows.append(("ydist-factor-flipped", "y_dist factor, cells that always flip (ours and paper)",
+                 spread(ratio[always]), t1src + f", {int(always.sum())} cells"))
     flips = t1["pct_flipped"] - t1["paper_pct_flipped"]
     done = runs[runs["status"] == "completed"]
     rows.append(("self-gap-min", "smallest distance of a completed tack's membrane to itself, "
