@@ -101,6 +101,11 @@ def paper_rows(res):
     rows.append(("paper-core-hours", "paper preset, core-hours (sum of job walls, one core a job)",
                  f"{job_walls / 3600:.2f} core-hours", f"`{res.name}/benchmarks/`: sum of the "
                  f"walls of its {len(jobs)} jobs"))
+    cpu = sum(j.cpu for j in jobs if math.isfinite(j.cpu))
+    rows.append(("paper-cpu-hours", "paper preset, CPU-hours of its jobs (Snakemake samples "
+                 "`cpu_time`: a lower bound, and the measure least changed by other jobs on "
+                 "the machine)", f"{cpu / 3600:.2f} CPU-hours",
+                 f"`{res.name}/benchmarks/`: sum of `cpu_time` of its {len(jobs)} jobs"))
     rows.append(("paper-jobs", "paper preset, jobs", f"{len(jobs)} jobs", src))
     tables = {k: res / "tables" / f"{k}.csv" for k in ("runs", "steady", "table1")}
     runs = pd.read_csv(tables["runs"])

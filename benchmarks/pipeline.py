@@ -189,7 +189,8 @@ def main():
     flags = "".join(f" {flag} {value}" for flag, value in (
         ("--configfile", args.configfile), ("-j", args.jobs), ("--target", args.target),
         ("--results-dir", args.results_dir)) if value is not None)
-    opts = (" --no-run" if args.no_run else "") + (" --until-paper-check" if until else "")
+    opts = (" --no-run" if args.no_run else "") + (" --until-paper-check"
+                                                    if args.until_paper_check else "")
     lines = [f"`python benchmarks/pipeline.py{flags}{opts}` "
              f"on {machine()}:", ""]
     wall = since = None
