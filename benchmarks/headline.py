@@ -112,7 +112,8 @@ def paper_rows(res):
     steady = pd.read_csv(tables["steady"])
     rsrc = f"`{res.name}/tables/runs.csv`"
     rows.append(("paper-tacks", "tack runs of the paper preset", f"{len(runs)} tacks", rsrc))
-    rows.append(("paper-steady", "steady shapes of the paper preset", f"{len(steady)} steady shapes",
+    rows.append(("paper-steady", "steady shapes of the paper preset",
+                 f"{len(steady)} steady shapes",
                  f"`{res.name}/tables/steady.csv`"))
     sweep = groups.sweep(runs)
     rows.append(("sweep-runs", "sweep runs", f"{len(sweep)} sweep runs", rsrc))
@@ -127,7 +128,8 @@ def paper_rows(res):
     cross = failed["status_reason"].astype(str).str.contains("crosses itself").sum()
     rows.append(("sweep-failed-crossing", "of them, stopped because the membrane crosses itself",
                  f"{cross} of {len(failed)}", rsrc + " `status_reason`"))
-    others = runs[~groups.truthy(runs["sweep"]).to_numpy() & (runs["status"] == "failed").to_numpy()]
+    others = runs[~groups.truthy(runs["sweep"]).to_numpy()
+                  & (runs["status"] == "failed").to_numpy()]
     rows.append(("other-failed", "overshoot, slack and figure-only runs that stop",
                  f"{len(others)} failed", rsrc))
     bend = runs[np.isfinite(pd.to_numeric(runs["t_bend"], errors="coerce"))]
@@ -136,7 +138,8 @@ def paper_rows(res):
     checks = paper_check.evaluate({k: str(v) for k, v in tables.items()})
     ours = {r["id"]: r["ours"] for r in checks}
     psrc = f"`solver.tables.paper_check` on `{res.name}/tables/` (= `{res.name}/paper_check.md`)"
-    rows.append(("sweep-usable", "sweep runs usable (reach t = 150)", f"{ours['n_analysed']} usable",
+    rows.append(("sweep-usable", "sweep runs usable (reach t = 150)",
+                 f"{ours['n_analysed']} usable",
                  psrc))
     rows.append(("sweep-flipped", "usable sweep runs that flip (groups I, J)",
                  f"{ours['n_flipped']} flip", psrc))

@@ -127,7 +127,8 @@ def main():
     ap.add_argument("--rtols", nargs="+", type=float,
                     help="tolerances of the adaptive runs (default 1e-3 1e-4 3e-5 1e-5 3e-6 1e-6)")
     ap.add_argument("--bend-latch", action="store_true",
-                    help="R2 acts from a run's first compressed step on (the presets), not throughout")
+                    help="R2 acts from a run's first compressed step on (the default), "
+                         "not throughout")
     ap.add_argument("--json", help="also write the rows to this JSON file (benchmarks/headline.py "
                                    "reads the flip-time error of case (c) from it)")
     args = ap.parse_args()
