@@ -239,3 +239,14 @@ def test_links_between_pages_land_on_a_heading():
             if dest in anchors and anchor not in anchors[dest]:
                 bad.append(f"{page.relative_to(ROOT)}: {target}#{anchor}")
     assert bad == []
+
+
+def test_only_the_history_page_is_dated():
+    """Product pages describe the default in force: dates and "former/previous default" belong
+    to docs/history.md alone."""
+    stale = re.compile(r"\b20\d\d-\d\d-\d\d\b|\b(former|previous|old) (default|build|tolerance)s?\b",
+                       re.I)
+    found = [f"{p.relative_to(ROOT)}: {m.group(0)}" for p in QUOTING if p.name != "history.md"
+             for m in stale.finditer(p.read_text())]
+    assert found == []
+    assert stale.search((ROOT / "docs" / "history.md").read_text())
