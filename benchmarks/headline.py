@@ -20,7 +20,7 @@ and prints the changes, so that the sentences around them can be read again.
 
 Regenerate after a fresh build (paper preset, then the default flip map, in RESULTS):
 
-    python3 benchmarks/sample_speed.py --modes bending --json benchmarks/saved/sample_speed.json
+    python3 benchmarks/sample_speed.py --modes bending --write --json benchmarks/saved/sample_speed.json
     python3 benchmarks/work_precision.py --cases c --methods adaptive --rtols 3e-4 --R2 1e-4 \
         --bend-latch --json benchmarks/saved/work_precision.json --plot /tmp/wp.png
     python3 benchmarks/headline.py RESULTS --sync-quotes
