@@ -124,3 +124,129 @@ def test_write_block_replaces_only_its_block(tmp_path):
     with pytest.raises(SystemExit, match="no block"):
         m.write_block(doc, "z", "text")
     assert "cores" in m.machine() and "numba" in m.machine()
+
+
+# --- headline numbers: docs/numbers.md (benchmarks/headline.py) and every quote of it --------
+
+NUMBERS = ROOT / "docs" / "numbers.md"
+QUOTE = re.compile(r"\[([^\]]+)\]\(((?:\.\./)?(?:docs/)?numbers\.md)#([\w-]+)\)")
+QUOTING = [ROOT / "README.md", ROOT / "config" / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+
+
+def _number_rows(text):
+    """anchor -> value of each row of a numbers.md text."""
+    rows = {}
+    for line in text.splitlines():
+        m = re.match(r'\| <a id="([\w-]+)"></a>`[\w-]+` \| [^|]* \| ([^|]+) \|', line)
+        if m:
+            assert m.group(1) not in rows, f"anchor {m.group(1)} twice"
+            rows[m.group(1)] = m.group(2).strip()
+    return rows
+
+
+def _quote_errors(text, rows):
+    """Quotes of numbers.md in `text` whose anchor is not a row or whose text lacks its value."""
+    errors = []
+    for shown, _, anchor in QUOTE.findall(text):
+        if anchor not in rows:
+            errors.append(f"#{anchor}: no such row")
+        elif rows[anchor] not in " ".join(shown.split()):
+            errors.append(f"[{shown}](#{anchor}): the row says {rows[anchor]!r}")
+    return errors
+
+
+def test_quoted_numbers_agree_with_numbers_md():
+    rows = _number_rows(NUMBERS.read_text())
+    assert len(rows) >= 15
+    quoted = set()
+    for path in QUOTING:
+        text = path.read_text()
+        assert _quote_errors(text, rows) == [], path.relative_to(ROOT)
+        quoted |= {a for _, _, a in QUOTE.findall(text)}
+        # a link into numbers.md that the pattern does not read would escape the check
+        assert text.count("numbers.md#") == len(QUOTE.findall(text)), path.relative_to(ROOT)
+    assert {"paper-build", "sweep-failed", "paper-check", "sample-median"} <= quoted
+    assert len(quoted) >= 10
+
+
+def test_a_wrong_quote_is_caught():
+    rows = _number_rows('| <a id="x"></a>`x` | a number | 945 s | a build |\n')
+    assert rows == {"x": "945 s"}
+    assert _quote_errors("took [945 s](docs/numbers.md#x)", rows) == []
+    assert _quote_errors("took [946 s](docs/numbers.md#x)", rows) != []
+    assert _quote_errors("took [945 s](numbers.md#y)", rows) != []
+
+
+def test_numbers_md_is_written_by_headline():
+    spec = importlib.util.spec_from_file_location("_headline", ROOT / "benchmarks" / "headline.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    text = mod.render([("a-b", "what", "1.5 s", "src")], ["none"], ["RESULTS"])
+    assert _number_rows(text) == {"a-b": "1.5 s"}
+    assert NUMBERS.read_text().startswith(text.split("Command:")[0])
+    assert mod.minsec(945) == "15 min 45 s"
+    assert mod.spread([2.001, 1.999]) == "2.00" and mod.spread([1.76, 2.01]) == "1.76-2.01"
+    ref = dict(R2=1e-4, bend_latch=True, rtol=3e-4)
+    assert mod.same_model(dict(R2=1e-4, bend_latch=True, rtol=3e-4), ref)
+    assert not mod.same_model(dict(R2=1e-4, bend_latch=False, rtol=3e-4), ref)
+
+
+def test_interfaces_cli_usage_is_true():
+    """Every flag of the CLI usage in docs/interfaces.md is a flag of its subcommand, and
+    `--dt` appears only with `--fixed-step` (without it, the call exits 2)."""
+    text = (ROOT / "docs" / "interfaces.md").read_text().split("## Solver CLI")[1].split("\n## ")[0]
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
+    flags = {name: {o for a in p._actions for o in a.option_strings}
+             for name, p in sub.choices.items()}
+    numerics = re.search(r"NUMERICS, each optional.*?exit 2\)", text, re.S).group(0)
+    lines = re.findall(r"^python -m solver (\w+) (.*)$", text, re.M)
+    assert {c for c, _ in lines} >= {"steady", "tack", "summary", "batch"}
+    for cmd, rest in lines:
+        if cmd in ("steady", "tack"):
+            rest = rest.replace("[NUMERICS]", numerics)
+            used = set(re.findall(r"(?<![\w-])--[a-zA-Z][\w-]*", rest))
+            assert used and used <= flags[cmd], (cmd, used - flags[cmd])
+            for group in re.findall(r"\[([^\]]*)\]", rest):
+                if re.search(r"--dt\b(?!-)", group):
+                    assert "--fixed-step" in group, group
+    assert "--fixed-step --dt DT" in numerics
+
+
+def _slug(heading):
+    """GitHub's anchor of a markdown heading."""
+    s = re.sub(r"[^\w\- ]", "", heading.strip().lower())
+    return s.replace(" ", "-")
+
+
+def test_links_between_pages_land_on_a_heading():
+    """Every `page.md#anchor` link of the README and docs names a heading (or an `<a id>`) of
+    that page, so that moving sections between pages cannot leave a link dangling."""
+    anchors = {}
+    for page in [ROOT / "README.md", ROOT / "config" / "README.md", *(ROOT / "docs").glob("*.md")]:
+        text = page.read_text()
+        seen, names = {}, set(re.findall(r'<a id="([\w-]+)"></a>', text))
+        for h in re.findall(r"^#+ (.*)$", re.sub(r"```.*?```", "", text, flags=re.S), re.M):
+            base = _slug(h)
+            n = seen.get(base, 0)
+            names.add(base if n == 0 else f"{base}-{n}")
+            seen[base] = n + 1
+        anchors[page.resolve()] = names
+    bad = []
+    for page in anchors:
+        for target, anchor in re.findall(r"\]\(([^)#\s]*)#([^)\s]+)\)", page.read_text()):
+            dest = (page.parent / target).resolve() if target else page
+            if dest in anchors and anchor not in anchors[dest]:
+                bad.append(f"{page.relative_to(ROOT)}: {target}#{anchor}")
+    assert bad == []
+
+
+def test_only_the_history_page_is_dated():
+    """Product pages describe the default in force: dates and "former/previous default" belong
+    to docs/history.md alone."""
+    stale = re.compile(r"\b20\d\d-\d\d-\d\d\b|\b(former|previous|old) (default|build|tolerance)s?\b",
+                       re.I)
+    found = [f"{p.relative_to(ROOT)}: {m.group(0)}" for p in QUOTING if p.name != "history.md"
+             for m in stale.finditer(p.read_text())]
+    assert found == []
+    assert stale.search((ROOT / "docs" / "history.md").read_text())
