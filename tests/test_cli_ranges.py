@@ -12,7 +12,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from conftest import run_cli
+from conftest import run_cli, write_steady
 
 from solver import cli
 from solver.numerics import NUMERICS
@@ -117,11 +117,15 @@ def argv_for(kind, flag, text, steady, out, mode):
 
 def check(kind, flag, text, steady, mode, expect, refused=None):
     """None if the command behaved as `expect` ('run', 'refused', 'run or refused'),
-    else what went wrong."""
+    else what went wrong. A tack's --m needs a steady shape of the same m: made here for
+    a valid m (an invalid one is refused before the shape is read)."""
     with tempfile.TemporaryDirectory() as d:
         out = Path(d) / "r.h5"
+        if kind == "tack" and flag == "--m" and in_range(NUMERICS["m"], text):
+            steady = write_steady(Path(d) / "steady.h5", "--m", text, "--tf", "0.1")
+            out = Path(d) / "tack" / "r.h5"
         rc, _, err = run_cli(argv_for(kind, flag, text, steady, out, mode))
-        left = sorted(p.name for p in Path(d).iterdir())
+        left = sorted(p.name for p in out.parent.iterdir()) if out.parent.exists() else []
     one_line = err.count("\n") == 1 and err.startswith("error: ") and flag in err
     if rc == 0 and expect != "refused":
         return None if left == ["r.h5"] else f"exit 0 but left {left}"
