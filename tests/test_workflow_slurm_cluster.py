@@ -1,0 +1,412 @@
+"""The SLURM profile on a real SLURM: Debian's slurmctld, slurmd and munge, installed where
+missing, run as a one-node cluster on localhost with no accounting database (state, spool and
+logs in a temporary folder, private ports). The tiny preset (tests/data/tiny.yaml) goes through
+the README's cluster command and workflow/profiles/slurm as they are: a build, a job cancelled
+with scancel, Ctrl-C, SIGTERM and a job past its runtime each end, in bounded time, with the
+results of a local build or with an error that names the rule.
+
+Installing needs root and apt. Where that fails the test fails under CI (CI=true) and is
+skipped elsewhere."""
+import fcntl
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from test_workflow_interrupt import _default_sigint, tables
+
+REPO = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow
+
+#: executable -> the Debian package that has it
+PACKAGES = {"munged": "munge", "slurmctld": "slurmctld", "slurmd": "slurmd", "sbatch": "slurm-client"}
+LOCK = Path("/tmp/sail-tacking-slurm-test.lock")
+SYSTEM_CONF = Path("/etc/slurm/slurm.conf")
+RUN = [sys.executable, str(REPO / "workflow" / "profiles" / "slurm" / "run.py")]
+TARGET = "all"
+#: how long a whole build may take here (three run jobs, the rest local): a hang fails the
+#: test instead of holding up CI
+BUILD_TIMEOUT = 420
+#: how long Snakemake may take to cancel its jobs and exit after Ctrl-C or SIGTERM
+STOP_TIMEOUT = 240
+
+
+def _in_ci():
+    return os.environ.get("CI", "").lower() in ("1", "true", "yes")
+
+
+def _which(exe):
+    return shutil.which(exe) or shutil.which(exe, path="/usr/sbin:/sbin")
+
+
+def _install():
+    """Install the missing packages with apt; the reason it could not, or None."""
+    missing = sorted({pkg for exe, pkg in PACKAGES.items() if not _which(exe)})
+    if not missing:
+        return None
+    if os.geteuid() != 0 or not shutil.which("apt-get"):
+        return f"SLURM is not installed ({', '.join(missing)}) and apt-get as root is not available"
+    # no daemon started by the packages' scripts: this test starts its own (Debian's
+    # policy-rc.d convention, removed again if this test made it)
+    policy = Path("/usr/sbin/policy-rc.d")
+    made_policy = not policy.exists()
+    if made_policy:
+        policy.write_text("#!/bin/sh\nexit 101\n")
+        policy.chmod(0o755)
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    lock = ["-o", "DPkg::Lock::Timeout=300"]
+    try:
+        for cmd in (["apt-get", *lock, "update", "-q"],
+                    ["apt-get", *lock, "install", "-y", "-q", "--no-install-recommends", *missing]):
+            proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900)
+            if proc.returncode != 0:
+                return f"`{' '.join(cmd)}` failed:\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}"
+    except subprocess.TimeoutExpired as e:
+        return f"`{' '.join(e.cmd)}` did not finish in {e.timeout} s"
+    finally:
+        if made_policy:
+            policy.unlink()
+    return None
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _node_line():
+    """CPUs and memory of this machine as slurmd sees them (`slurmd -C`)."""
+    out = subprocess.run([_which("slurmd"), "-C"], capture_output=True, text=True,
+                         timeout=60).stdout
+    cpus = re.search(r"CPUs=(\d+)", out).group(1)
+    mem = re.search(r"RealMemory=(\d+)", out).group(1)
+    return f"NodeName=localhost NodeAddr=127.0.0.1 CPUs={cpus} RealMemory={mem} State=UNKNOWN"
+
+
+SLURM_CONF = """\
+ClusterName=sailtest
+SlurmctldHost=localhost
+SlurmctldPort={ctld_port}
+SlurmdPort={slurmd_port}
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+AuthInfo=socket={d}/munge.socket.2
+StateSaveLocation={d}/state
+SlurmdSpoolDir={d}/spool
+SlurmctldPidFile={d}/slurmctld.pid
+SlurmdPidFile={d}/slurmd.pid
+SlurmctldLogFile={d}/slurmctld.log
+SlurmdLogFile={d}/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+JobCompType=jobcomp/filetxt
+JobCompLoc={d}/jobcomp.log
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core_Memory
+SlurmdParameters=config_overrides
+MpiDefault=none
+ReturnToService=2
+MinJobAge=300
+KillWait=5
+{node}
+PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
+"""
+
+
+class Cluster:
+    """The daemons of a one-node SLURM, and the SLURM commands against it."""
+
+    def __init__(self, d):
+        self.d = d
+        self.conf = d / "slurm.conf"
+        self.env = dict(os.environ, SLURM_CONF=str(self.conf))
+        self.daemons = {}
+        self.linked = False
+
+    def start(self):
+        d = self.d
+        d.chmod(0o755)                            # munged: its socket's folder open to all
+        # The job's own srun (snakemake-executor-plugin-slurm-jobstep) drops SLURM_CONF from
+        # its environment and reads the default path: the test's slurm.conf goes there too.
+        if SYSTEM_CONF.exists() or SYSTEM_CONF.is_symlink():
+            pytest.fail(f"{SYSTEM_CONF} exists: this test configures a SLURM of its own")
+        SYSTEM_CONF.parent.mkdir(parents=True, exist_ok=True)
+        SYSTEM_CONF.symlink_to(self.conf)
+        self.linked = True
+        for sub in ("state", "spool"):
+            (d / sub).mkdir()
+        key = d / "munge.key"
+        key.write_bytes(os.urandom(1024))
+        key.chmod(0o400)
+        self.conf.write_text(SLURM_CONF.format(d=d, ctld_port=_free_port(),
+                                               slurmd_port=_free_port(), node=_node_line()))
+        cmds = {
+            "munged": [_which("munged"), "--foreground", "--force", f"--key-file={key}",
+                       f"--socket={d}/munge.socket.2", f"--pid-file={d}/munged.pid",
+                       f"--log-file={d}/munged.log", f"--seed-file={d}/munged.seed"],
+            "slurmctld": [_which("slurmctld"), "-D", "-i", "-f", str(self.conf)],
+            "slurmd": [_which("slurmd"), "-D", "-N", "localhost", "-f", str(self.conf)],
+        }
+        for name, cmd in cmds.items():
+            with open(d / f"{name}.out", "w") as out:
+                self.daemons[name] = subprocess.Popen(cmd, env=self.env, stdout=out,
+                                                      stderr=subprocess.STDOUT,
+                                                      start_new_session=True)
+            if name == "munged":
+                self._wait(lambda: (d / "munge.socket.2").exists(), 30, "munged's socket")
+        self._wait(lambda: self.slurm("sinfo", "-h", "-N", "-o", "%t").strip() == "idle", 90,
+                   "the node to be idle")
+
+    def _wait(self, ready, timeout, what):
+        deadline = time.monotonic() + timeout
+        while not ready():
+            dead = [n for n, p in self.daemons.items() if p.poll() is not None]
+            if dead or time.monotonic() > deadline:
+                pytest.fail(f"SLURM did not start: waited {timeout} s for {what}; "
+                            f"exited: {dead}\n{self.logs()}")
+            time.sleep(0.5)
+
+    def slurm(self, *cmd, check=False):
+        proc = subprocess.run(cmd, env=self.env, capture_output=True, text=True, timeout=60)
+        if check:
+            assert proc.returncode == 0, proc.stderr
+        return proc.stdout
+
+    def queue(self):
+        """{job id: (state, comment)} of the jobs pending, running or completing."""
+        out = self.slurm("squeue", "-h", "-o", "%i|%T|%k")
+        return {i: (state, comment) for i, state, comment in
+                (line.split("|", 2) for line in out.splitlines() if line)}
+
+    def finished(self):
+        """[(job id, state)] of every job that ended, oldest first (the jobcomp log)."""
+        log = self.d / "jobcomp.log"
+        lines = log.read_text().splitlines() if log.exists() else []
+        return [(re.search(r"JobId=(\d+)", s).group(1), re.search(r"JobState=(\S+)", s).group(1))
+                for s in lines]
+
+    def wait_empty(self, timeout=60):
+        deadline = time.monotonic() + timeout
+        while self.queue() and time.monotonic() < deadline:
+            time.sleep(0.5)
+        return self.queue()
+
+    def logs(self):
+        out = []
+        for f in sorted(self.d.glob("*.log")) + sorted(self.d.glob("*.out")):
+            out.append(f"--- {f.name}:\n{f.read_text()[-1500:]}")
+        return "\n".join(out)
+
+    def stop(self):
+        try:
+            if "slurmctld" in self.daemons and self.daemons["slurmctld"].poll() is None:
+                self.slurm("scancel", "--user", str(os.geteuid()))
+                self.wait_empty(60)
+        finally:
+            if self.linked:
+                SYSTEM_CONF.unlink()
+            for name in ("slurmd", "slurmctld", "munged"):
+                proc = self.daemons.get(name)
+                if proc is None or proc.poll() is not None:
+                    continue
+                proc.terminate()
+                try:
+                    proc.wait(timeout=30)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait(timeout=30)
+
+
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory):
+    why = _install()
+    if why:
+        if _in_ci():
+            pytest.fail(f"SLURM could not be installed for the real-SLURM test: {why}")
+        pytest.skip(why)
+    with open(LOCK, "w") as lock:
+        # one such cluster per machine (the default slurm.conf path, below)
+        deadline = time.monotonic() + 900
+        while True:
+            try:
+                fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                assert time.monotonic() < deadline, f"{LOCK} held for 900 s by another run"
+                time.sleep(2)
+        c = Cluster(tmp_path_factory.mktemp("slurm"))
+        try:
+            c.start()
+            yield c
+        finally:
+            c.stop()
+
+
+def _command(results, *extra):
+    return [*RUN, TARGET, "--configfile", "tests/data/tiny.yaml", *extra,
+            "--config", f"results_dir={results}"]
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """A local build (-j2) of the same target."""
+    results = tmp_path_factory.mktemp("local") / "results"
+    cmd = [sys.executable, "-m", "snakemake", "-j2", "--nolock", TARGET, "--configfile",
+           "tests/data/tiny.yaml", "--config", f"results_dir={results}"]
+    proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=BUILD_TIMEOUT)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return results
+
+
+def assert_same_results(results, reference):
+    """runs.csv, steady.csv and table1.csv less the provenance columns (tables(), as after an
+    interrupted local build), the other Table I formats and the figures byte for byte."""
+    got, want = tables(results), tables(reference)
+    for name, df in want.items():
+        pd.testing.assert_frame_equal(got[name], df, obj=name)
+    files = [p.relative_to(reference) for p in sorted((reference / "figures").rglob("*"))
+             if p.is_file()]
+    files += [Path("tables") / f"table1.{ext}" for ext in ("md", "tex")]
+    assert any(f.suffix == ".png" for f in files)
+    for f in files:
+        assert (results / f).read_bytes() == (reference / f).read_bytes(), f
+
+
+class Build:
+    """The README's cluster command, started in its own session (a terminal's process group)."""
+
+    def __init__(self, cluster, results, *extra):
+        self.cluster, self.results = cluster, results
+        self.log = results.parent / f"{results.name}-{int(time.monotonic() * 1000)}.log"
+        self.fh = open(self.log, "w")
+        self.proc = subprocess.Popen(_command(results, *extra), cwd=REPO, env=cluster.env,
+                                     stdout=self.fh, stderr=subprocess.STDOUT,
+                                     start_new_session=True, preexec_fn=_default_sigint)
+
+    def output(self):
+        return self.log.read_text()
+
+    def wait(self, timeout=BUILD_TIMEOUT):
+        """Exit status, or a failure naming the wait that ran out (the build is then killed)."""
+        try:
+            return self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"the build did not end in {timeout} s:\n{self.output()[-4000:]}")
+        finally:
+            if self.proc.poll() is None:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait()
+            self.fh.close()
+
+    def running_job(self, rule, timeout=BUILD_TIMEOUT, seconds=3.0):
+        """The SLURM id of a job of `rule` once it has been RUNNING for `seconds`."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            assert self.proc.poll() is None, self.output()[-4000:]
+            for jobid, (state, comment) in self.cluster.queue().items():
+                if state == "RUNNING" and comment.startswith(f"rule_{rule}"):
+                    time.sleep(seconds)
+                    return jobid
+            time.sleep(0.5)
+        pytest.fail(f"no {rule} job ran within {timeout} s:\n{self.output()[-4000:]}")
+
+
+def _submitted(out):
+    return [(rule, jobid) for jobid, rule in
+            re.findall(r"has been submitted with SLURM jobid (\d+) \(log: \S*?/rule_(\w+?)/", out)]
+
+
+def _remote_job_counts(out):
+    """{rule: jobs} of the build's job stats, less the rules that ran on this host."""
+    stats = out.split("Job stats:", 1)[1].split("total", 1)[0]
+    counts = {r: int(n) for r, n in re.findall(r"^(\w+)\s+(\d+)$", stats, re.M)}
+    local = set(re.findall(r"^localrule (\w+):", out, re.M)) | {"all"}
+    return {r: n for r, n in counts.items() if r not in local}
+
+
+def test_a_build_on_slurm_matches_the_local_build(cluster, reference, tmp_path):
+    t0 = time.monotonic()
+    build = Build(cluster, tmp_path / "results")
+    rc = build.wait()
+    out = build.output()
+    assert rc == 0, out[-4000:] + cluster.logs()
+    print(f"SLURM build: {time.monotonic() - t0:.0f} s")
+    # every run job went through sbatch, once, and SLURM ran it to completion
+    submitted = _submitted(out)
+    remote = _remote_job_counts(out)
+    assert remote and sum(remote.values()) == len(submitted)
+    assert {r: sum(1 for s, _ in submitted if s == r) for r in remote} == remote
+    states = dict(cluster.finished())
+    assert all(states[jobid] == "COMPLETED" for _, jobid in submitted)
+    assert_same_results(build.results, reference)
+
+
+def test_a_cancelled_job_is_resubmitted(cluster, reference, tmp_path):
+    build = Build(cluster, tmp_path / "results")
+    jobid = build.running_job("steady_run")
+    cluster.slurm("scancel", jobid, check=True)
+    rc = build.wait()
+    out = build.output()
+    assert rc == 0, out[-4000:]
+    assert dict(cluster.finished())[jobid] == "CANCELLED"
+    assert [r for r, _ in _submitted(out)].count("steady_run") == 2      # retries: 1
+    assert_same_results(build.results, reference)
+
+
+def _stopped(build, sig, group):
+    """Send `sig` while a run job runs, to the build's process group (Ctrl-C in a terminal)
+    or to the command alone (`kill PID`, a shutdown); the seconds it took to exit."""
+    build.running_job("steady_run")
+    t0 = time.monotonic()
+    if group:
+        os.killpg(build.proc.pid, sig)
+    else:
+        build.proc.send_signal(sig)
+    rc = build.wait(STOP_TIMEOUT)
+    assert rc != 0, build.output()[-4000:]
+    left = build.cluster.wait_empty(30)
+    assert not left, f"jobs left in the queue after {sig!r}: {left}\n{build.output()[-4000:]}"
+    return time.monotonic() - t0
+
+
+def test_ctrl_c_and_sigterm_cancel_every_job_and_the_same_command_finishes(cluster, reference,
+                                                                            tmp_path):
+    results = tmp_path / "results"
+    took = _stopped(Build(cluster, results), signal.SIGINT, group=True)
+    print(f"Ctrl-C: exit after {took:.0f} s")
+    took = _stopped(Build(cluster, results), signal.SIGTERM, group=False)
+    print(f"SIGTERM: exit after {took:.0f} s")
+    build = Build(cluster, results)                 # no --unlock needed
+    rc = build.wait()
+    assert rc == 0, build.output()[-4000:]
+    assert_same_results(results, reference)
+
+
+def test_a_job_past_its_runtime_fails_the_build_naming_its_rule(cluster, tmp_path):
+    # a steady ramp far longer than the 1-minute runtime it is given
+    slow = tmp_path / "slow_steady.yaml"
+    slow.write_text("steady: {tf: 100000}\nresources: {steady: {runtime: 1}}\n")
+    t0 = time.monotonic()
+    build = Build(cluster, tmp_path / "results", str(slow))
+    rc = build.wait()
+    out = build.output()
+    print(f"runtime exceeded: failed after {time.monotonic() - t0:.0f} s")
+    assert rc != 0
+    steady = [jobid for rule, jobid in _submitted(out) if rule == "steady_run"]
+    assert len(steady) == 2, out[-4000:]                                 # retries: 1
+    states = dict(cluster.finished())
+    assert [states[j] for j in steady] == ["TIMEOUT", "TIMEOUT"]
+    assert re.search(r"Error in rule steady_run", out), out[-4000:]
+    assert "TIMEOUT" in out
