@@ -24,7 +24,8 @@ import pytest
 from test_workflow_interrupt import _default_sigint, tables
 
 REPO = Path(__file__).resolve().parents[1]
-pytestmark = pytest.mark.slow
+# the fixture `overrun` (below) runs beside the other tests
+pytestmark = [pytest.mark.slow, pytest.mark.usefixtures("overrun")]
 
 #: executable -> the Debian package that has it
 PACKAGES = {"munged": "munge", "slurmctld": "slurmctld", "slurmd": "slurmd", "sbatch": "slurm-client"}
@@ -152,22 +153,35 @@ class Cluster:
         key.chmod(0o400)
         self.conf.write_text(SLURM_CONF.format(d=d, ctld_port=_free_port(),
                                                slurmd_port=_free_port(), node=_node_line()))
-        cmds = {
+        self.cmds = {
             "munged": [_which("munged"), "--foreground", "--force", f"--key-file={key}",
                        f"--socket={d}/munge.socket.2", f"--pid-file={d}/munged.pid",
                        f"--log-file={d}/munged.log", f"--seed-file={d}/munged.seed"],
             "slurmctld": [_which("slurmctld"), "-D", "-i", "-f", str(self.conf)],
             "slurmd": [_which("slurmd"), "-D", "-N", "localhost", "-f", str(self.conf)],
         }
-        for name, cmd in cmds.items():
-            with open(d / f"{name}.out", "w") as out:
-                self.daemons[name] = subprocess.Popen(cmd, env=self.env, stdout=out,
-                                                      stderr=subprocess.STDOUT,
-                                                      start_new_session=True)
+        for name in self.cmds:
+            self._start(name)
             if name == "munged":
                 self._wait(lambda: (d / "munge.socket.2").exists(), 30, "munged's socket")
         self._wait(lambda: self.slurm("sinfo", "-h", "-N", "-o", "%t").strip() == "idle", 90,
                    "the node to be idle")
+
+    def _start(self, name):
+        with open(self.d / f"{name}.out", "a") as out:
+            self.daemons[name] = subprocess.Popen(self.cmds[name], env=self.env, stdout=out,
+                                                  stderr=subprocess.STDOUT,
+                                                  start_new_session=True)
+
+    def restart_controller(self, down):
+        """Stop slurmctld, and start it again `down` seconds later (its state is saved)."""
+        ctld = self.daemons["slurmctld"]
+        ctld.terminate()
+        ctld.wait(timeout=60)
+        time.sleep(down)
+        self._start("slurmctld")
+        self._wait(lambda: self.slurm("sinfo", "-h", "-o", "%a").strip() == "up", 90,
+                   "slurmctld to answer again")
 
     def _wait(self, ready, timeout, what):
         deadline = time.monotonic() + timeout
@@ -197,11 +211,14 @@ class Cluster:
         return [(re.search(r"JobId=(\d+)", s).group(1), re.search(r"JobState=(\S+)", s).group(1))
                 for s in lines]
 
-    def wait_empty(self, timeout=60):
+    def wait_gone(self, jobids=None, timeout=60):
+        """The jobs of `jobids` (default: all) still queued after at most `timeout` s."""
+        def left():
+            return {j: v for j, v in self.queue().items() if jobids is None or j in jobids}
         deadline = time.monotonic() + timeout
-        while self.queue() and time.monotonic() < deadline:
+        while left() and time.monotonic() < deadline:
             time.sleep(0.5)
-        return self.queue()
+        return left()
 
     def logs(self):
         out = []
@@ -213,7 +230,7 @@ class Cluster:
         try:
             if "slurmctld" in self.daemons and self.daemons["slurmctld"].poll() is None:
                 self.slurm("scancel", "--user", str(os.geteuid()))
-                self.wait_empty(60)
+                self.wait_gone(timeout=60)
         finally:
             if self.linked:
                 SYSTEM_CONF.unlink()
@@ -287,16 +304,22 @@ def assert_same_results(results, reference):
 class Build:
     """The README's cluster command, started in its own session (a terminal's process group)."""
 
-    def __init__(self, cluster, results, *extra):
+    def __init__(self, cluster, results, *extra, env=()):
         self.cluster, self.results = cluster, results
-        self.log = results.parent / f"{results.name}-{int(time.monotonic() * 1000)}.log"
+        self.log = results.parent / f"{results.name}-{time.monotonic_ns()}.log"
         self.fh = open(self.log, "w")
-        self.proc = subprocess.Popen(_command(results, *extra), cwd=REPO, env=cluster.env,
-                                     stdout=self.fh, stderr=subprocess.STDOUT,
-                                     start_new_session=True, preexec_fn=_default_sigint)
+        self.proc = subprocess.Popen(_command(results, *extra), cwd=REPO,
+                                     env={**cluster.env, **dict(env)}, stdout=self.fh,
+                                     stderr=subprocess.STDOUT, start_new_session=True,
+                                     preexec_fn=_default_sigint)
 
     def output(self):
         return self.log.read_text()
+
+    def submitted(self):
+        """[(rule, SLURM job id)] in submission order, as the plugin logged them."""
+        return [(rule, jobid) for jobid, rule in re.findall(
+            r"has been submitted with SLURM jobid (\d+) \(log: \S*?/rule_(\w+?)/", self.output())]
 
     def wait(self, timeout=BUILD_TIMEOUT):
         """Exit status, or a failure naming the wait that ran out (the build is then killed)."""
@@ -305,27 +328,26 @@ class Build:
         except subprocess.TimeoutExpired:
             pytest.fail(f"the build did not end in {timeout} s:\n{self.output()[-4000:]}")
         finally:
-            if self.proc.poll() is None:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-                self.proc.wait()
-            self.fh.close()
+            self.kill()
+
+    def kill(self):
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+            self.proc.wait()
+        self.fh.close()
 
     def running_job(self, rule, timeout=BUILD_TIMEOUT, seconds=3.0):
-        """The SLURM id of a job of `rule` once it has been RUNNING for `seconds`."""
+        """The SLURM id of this build's job of `rule` once it has been RUNNING for `seconds`."""
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             assert self.proc.poll() is None, self.output()[-4000:]
-            for jobid, (state, comment) in self.cluster.queue().items():
-                if state == "RUNNING" and comment.startswith(f"rule_{rule}"):
+            mine = {j for r, j in self.submitted() if r == rule}
+            for jobid, (state, _) in self.cluster.queue().items():
+                if state == "RUNNING" and jobid in mine:
                     time.sleep(seconds)
                     return jobid
             time.sleep(0.5)
         pytest.fail(f"no {rule} job ran within {timeout} s:\n{self.output()[-4000:]}")
-
-
-def _submitted(out):
-    return [(rule, jobid) for jobid, rule in
-            re.findall(r"has been submitted with SLURM jobid (\d+) \(log: \S*?/rule_(\w+?)/", out)]
 
 
 def _remote_job_counts(out):
@@ -336,6 +358,20 @@ def _remote_job_counts(out):
     return {r: n for r, n in counts.items() if r not in local}
 
 
+@pytest.fixture(scope="module")
+def overrun(cluster, tmp_path_factory):
+    """A build whose steady run outlasts the 1-minute runtime it gets, started with the first
+    test and checked by the last but one: its two jobs of over a minute each overlap the
+    other builds (the node has a core for each)."""
+    d = tmp_path_factory.mktemp("overrun")
+    slow = d / "slow_steady.yaml"
+    slow.write_text("steady: {tf: 100000}\nresources: {steady: {runtime: 1}}\n")
+    build = Build(cluster, d / "results", str(slow))
+    build.t0 = time.monotonic()
+    yield build
+    build.kill()
+
+
 def test_a_build_on_slurm_matches_the_local_build(cluster, reference, tmp_path):
     t0 = time.monotonic()
     build = Build(cluster, tmp_path / "results")
@@ -344,7 +380,7 @@ def test_a_build_on_slurm_matches_the_local_build(cluster, reference, tmp_path):
     assert rc == 0, out[-4000:] + cluster.logs()
     print(f"SLURM build: {time.monotonic() - t0:.0f} s")
     # every run job went through sbatch, once, and SLURM ran it to completion
-    submitted = _submitted(out)
+    submitted = build.submitted()
     remote = _remote_job_counts(out)
     assert remote and sum(remote.values()) == len(submitted)
     assert {r: sum(1 for s, _ in submitted if s == r) for r in remote} == remote
@@ -358,10 +394,9 @@ def test_a_cancelled_job_is_resubmitted(cluster, reference, tmp_path):
     jobid = build.running_job("steady_run")
     cluster.slurm("scancel", jobid, check=True)
     rc = build.wait()
-    out = build.output()
-    assert rc == 0, out[-4000:]
+    assert rc == 0, build.output()[-4000:]
     assert dict(cluster.finished())[jobid] == "CANCELLED"
-    assert [r for r, _ in _submitted(out)].count("steady_run") == 2      # retries: 1
+    assert [r for r, _ in build.submitted()].count("steady_run") == 2     # retries: 1
     assert_same_results(build.results, reference)
 
 
@@ -375,10 +410,11 @@ def _stopped(build, sig, group):
     else:
         build.proc.send_signal(sig)
     rc = build.wait(STOP_TIMEOUT)
+    took = time.monotonic() - t0
     assert rc != 0, build.output()[-4000:]
-    left = build.cluster.wait_empty(30)
+    left = build.cluster.wait_gone({j for _, j in build.submitted()}, 30)
     assert not left, f"jobs left in the queue after {sig!r}: {left}\n{build.output()[-4000:]}"
-    return time.monotonic() - t0
+    return took
 
 
 def test_ctrl_c_and_sigterm_cancel_every_job_and_the_same_command_finishes(cluster, reference,
@@ -394,19 +430,35 @@ def test_ctrl_c_and_sigterm_cancel_every_job_and_the_same_command_finishes(clust
     assert_same_results(results, reference)
 
 
-def test_a_job_past_its_runtime_fails_the_build_naming_its_rule(cluster, tmp_path):
-    # a steady ramp far longer than the 1-minute runtime it is given
-    slow = tmp_path / "slow_steady.yaml"
-    slow.write_text("steady: {tf: 100000}\nresources: {steady: {runtime: 1}}\n")
-    t0 = time.monotonic()
-    build = Build(cluster, tmp_path / "results", str(slow))
-    rc = build.wait()
-    out = build.output()
-    print(f"runtime exceeded: failed after {time.monotonic() - t0:.0f} s")
+def test_a_job_past_its_runtime_fails_the_build_naming_its_rule(cluster, overrun):
+    rc = overrun.wait()
+    out = overrun.output()
+    print(f"runtime exceeded: failed after {time.monotonic() - overrun.t0:.0f} s")
     assert rc != 0
-    steady = [jobid for rule, jobid in _submitted(out) if rule == "steady_run"]
+    steady = [jobid for rule, jobid in overrun.submitted() if rule == "steady_run"]
     assert len(steady) == 2, out[-4000:]                                 # retries: 1
     states = dict(cluster.finished())
     assert [states[j] for j in steady] == ["TIMEOUT", "TIMEOUT"]
-    assert re.search(r"Error in rule steady_run", out), out[-4000:]
-    assert "TIMEOUT" in out
+    assert "Error in rule steady_run" in out and "TIMEOUT" in out, out[-4000:]
+
+
+def test_a_job_the_plugin_lost_stops_the_build_naming_it(cluster, overrun, tmp_path):
+    """slurmctld down while a job runs: the plugin's polls fail, it drops the job and would
+    wait for it forever; run.py stops the build, naming the job."""
+    overrun.wait()                                  # a restart would cut it short
+    build = Build(cluster, tmp_path / "results",
+                  # one failed poll is enough for the plugin to drop its jobs
+                  "--slurm-status-attempts", "1", "--max-status-checks-per-second", "10",
+                  env={"SAIL_SLURM_STALE_AFTER": "60"})
+    jobid = build.running_job("steady_run", seconds=0)
+    t0 = time.monotonic()
+    # down over the plugin's poll interval, 10 s then 20 s, so that a poll fails; up again
+    # before run.py's bound, so that it finds the job over and still awaited
+    cluster.restart_controller(down=35)
+    rc = build.wait(STOP_TIMEOUT)
+    out = build.output()
+    print(f"lost job: build stopped {time.monotonic() - t0:.0f} s after slurmctld went down")
+    assert rc != 0
+    assert re.search(rf"SLURM job {jobid} \(rule steady_run\): .* Snakemake still waits", out), \
+        out[-4000:]
+    assert not cluster.wait_gone({jobid}, 30)
