@@ -2,8 +2,9 @@
 missing, run as a one-node cluster on localhost with no accounting database (state, spool and
 logs in a temporary folder, private ports). The tiny preset (tests/data/tiny.yaml) goes through
 the README's cluster command and workflow/profiles/slurm as they are: a build, a job cancelled
-with scancel, Ctrl-C, SIGTERM and a job past its runtime each end, in bounded time, with the
-results of a local build or with an error that names the rule.
+with scancel, a solver killed in its job, Ctrl-C, SIGTERM, a job past its runtime and a job
+lost by the plugin (slurmctld restarted) each end, in bounded time, with the
+results of a local build or with an error that names the job.
 
 Installing needs root and apt. Where that fails the test fails under CI (CI=true) and is
 skipped elsewhere."""
@@ -28,7 +29,8 @@ REPO = Path(__file__).resolve().parents[1]
 pytestmark = [pytest.mark.slow, pytest.mark.usefixtures("overrun")]
 
 #: executable -> the Debian package that has it
-PACKAGES = {"munged": "munge", "slurmctld": "slurmctld", "slurmd": "slurmd", "sbatch": "slurm-client"}
+PACKAGES = {"munged": "munge", "slurmctld": "slurmctld", "slurmd": "slurmd",
+            "sbatch": "slurm-client"}
 LOCK = Path("/tmp/sail-tacking-slurm-test.lock")
 SYSTEM_CONF = Path("/etc/slurm/slurm.conf")
 RUN = [sys.executable, str(REPO / "workflow" / "profiles" / "slurm" / "run.py")]
@@ -389,14 +391,36 @@ def test_a_build_on_slurm_matches_the_local_build(cluster, reference, tmp_path):
     assert_same_results(build.results, reference)
 
 
-def test_a_cancelled_job_is_resubmitted(cluster, reference, tmp_path):
+def _solver_pid(results, timeout=BUILD_TIMEOUT):
+    """The process id of a `python3 -m solver batch` that writes under `results`."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        for proc in Path("/proc").glob("[0-9]*"):
+            try:
+                argv = (proc / "cmdline").read_bytes().split(b"\0")
+            except OSError:
+                continue
+            mine = str(results).encode() in b" ".join(argv)
+            if argv[1:4] == [b"-m", b"solver", b"batch"] and mine:
+                return int(proc.name)
+        time.sleep(0.1)
+    pytest.fail(f"no solver run of {results} within {timeout} s")
+
+
+def test_a_cancelled_job_and_a_killed_solver_are_resubmitted(cluster, reference, tmp_path):
     build = Build(cluster, tmp_path / "results")
-    jobid = build.running_job("steady_run")
-    cluster.slurm("scancel", jobid, check=True)
+    cancelled = build.running_job("steady_run")
+    cluster.slurm("scancel", cancelled, check=True)
+    os.kill(_solver_pid(build.results), signal.SIGKILL)     # in a tack bundle's job
     rc = build.wait()
     assert rc == 0, build.output()[-4000:]
-    assert dict(cluster.finished())[jobid] == "CANCELLED"
-    assert [r for r, _ in build.submitted()].count("steady_run") == 2     # retries: 1
+    states = dict(cluster.finished())
+    assert states[cancelled] == "CANCELLED"
+    rules = [r for r, _ in build.submitted()]
+    assert rules.count("steady_run") == 2                                # retries: 1
+    assert sum(r.startswith("tack_bundle_") for r in rules) == 3         # 2 bundles, 1 again
+    assert sorted(states[j] for r, j in build.submitted() if r.startswith("tack_bundle_")) \
+        == ["COMPLETED", "COMPLETED", "FAILED"]
     assert_same_results(build.results, reference)
 
 
