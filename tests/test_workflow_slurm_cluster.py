@@ -143,7 +143,9 @@ class Cluster:
         d.chmod(0o755)                            # munged: its socket's folder open to all
         # The job's own srun (snakemake-executor-plugin-slurm-jobstep) drops SLURM_CONF from
         # its environment and reads the default path: the test's slurm.conf goes there too.
-        if SYSTEM_CONF.exists() or SYSTEM_CONF.is_symlink():
+        if SYSTEM_CONF.is_symlink() and not SYSTEM_CONF.exists():
+            SYSTEM_CONF.unlink()                  # left by a run of this test that was killed
+        if SYSTEM_CONF.exists():
             pytest.fail(f"{SYSTEM_CONF} exists: this test configures a SLURM of its own")
         SYSTEM_CONF.parent.mkdir(parents=True, exist_ok=True)
         SYSTEM_CONF.symlink_to(self.conf)

@@ -1,7 +1,8 @@
 # SLURM profile (official snakemake-executor-plugin-slurm), run on the login node (in tmux):
 #   python3 workflow/profiles/slurm/run.py all [--configfile config/quick.yaml]
 # run.py is `python3 -m snakemake --profile workflow/profiles/slurm` that SIGTERM stops as
-# Ctrl-C does (Snakemake cancels its jobs). Snakemake submits one job per run, or per bundle
+# Ctrl-C does (Snakemake cancels its jobs), and that stops a build waiting for a job the plugin
+# has lost, naming it (docs/cluster.md). Snakemake submits one job per run, or per bundle
 # of set runs (config `bundle`), with sbatch and polls them. Put your partition/account in
 # default-resources below (a --default-resources on the command line replaces this list).
 executor: slurm
