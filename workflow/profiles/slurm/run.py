@@ -28,7 +28,7 @@ import time
 from pathlib import Path
 
 PROFILE = Path(__file__).resolve().parent
-#: squeue states of a job that is not over (squeue --help, JOB STATE CODES)
+#: squeue states of a job that is not over (man squeue, JOB STATE CODES)
 ACTIVE = {"PENDING", "CONFIGURING", "RUNNING", "COMPLETING", "SUSPENDED", "REQUEUED",
           "REQUEUE_FED", "REQUEUE_HOLD", "RESIZING", "RESV_DEL_HOLD", "SIGNALING",
           "STAGE_OUT", "STOPPED", "PREEMPTED"}
