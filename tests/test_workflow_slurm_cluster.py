@@ -426,16 +426,31 @@ def test_a_cancelled_job_and_a_killed_solver_are_resubmitted(cluster, reference,
     assert_same_results(build.results, reference)
 
 
+def _gone(pid, timeout):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            if Path(f"/proc/{pid}/stat").read_text().split(") ", 1)[1][0] == "Z":
+                return True
+        except (OSError, IndexError):
+            return True
+        time.sleep(0.5)
+    return False
+
+
 def _stopped(build, sig, group):
     """Send `sig` while a run job runs, to the build's process group (Ctrl-C in a terminal)
-    or to the command alone (`kill PID`, a shutdown); the seconds it took to exit."""
+    or to the command alone (`kill PID`, a shutdown); the seconds until Snakemake exited."""
     build.running_job("steady_run")
+    pid = build.proc.pid
+    snakemake = int(Path(f"/proc/{pid}/task/{pid}/children").read_text().split()[0])
     t0 = time.monotonic()
     if group:
-        os.killpg(build.proc.pid, sig)
+        os.killpg(pid, sig)
     else:
         build.proc.send_signal(sig)
     rc = build.wait(STOP_TIMEOUT)
+    assert _gone(snakemake, STOP_TIMEOUT), f"Snakemake still runs {STOP_TIMEOUT} s after {sig!r}"
     took = time.monotonic() - t0
     assert rc != 0, build.output()[-4000:]
     left = build.cluster.wait_gone({j for _, j in build.submitted()}, 30)
@@ -443,13 +458,12 @@ def _stopped(build, sig, group):
     return took
 
 
-def test_ctrl_c_and_sigterm_cancel_every_job_and_the_same_command_finishes(cluster, reference,
-                                                                            tmp_path):
+def test_ctrl_c_sigterm_and_a_killed_run_py_cancel_every_job_and_the_same_command_finishes(
+        cluster, reference, tmp_path):
     results = tmp_path / "results"
-    took = _stopped(Build(cluster, results), signal.SIGINT, group=True)
-    print(f"Ctrl-C: exit after {took:.0f} s")
-    took = _stopped(Build(cluster, results), signal.SIGTERM, group=False)
-    print(f"SIGTERM: exit after {took:.0f} s")
+    for sig, group in ((signal.SIGINT, True), (signal.SIGTERM, False), (signal.SIGKILL, False)):
+        took = _stopped(Build(cluster, results), sig, group)
+        print(f"{sig.name}{' to the group' if group else ''}: Snakemake exited after {took:.0f} s")
     build = Build(cluster, results)                 # no --unlock needed
     rc = build.wait()
     assert rc == 0, build.output()[-4000:]

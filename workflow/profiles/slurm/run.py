@@ -14,10 +14,12 @@ Snakemake and snakemake-executor-plugin-slurm lack (docs/cluster.md):
 The wrapper submits nothing; it reads `squeue --name <SLURM run ID>` once a minute, and
 scancels the jobs it names.
 Ctrl-C in a terminal reaches Snakemake directly (the same process group); the wrapper
-ignores SIGINT. Its exit status is Snakemake's, or 1 after a stop for a stale job.
+ignores SIGINT. If the wrapper itself is killed, Snakemake gets SIGINT (Linux). Its exit
+status is Snakemake's, or 1 after a stop for a stale job.
 
     python3 workflow/profiles/slurm/run.py all [--configfile config/quick.yaml]
 """
+import ctypes
 import os
 import re
 import signal
@@ -39,6 +41,10 @@ def _snakemake_signals():
     # ignored in a child; SIGHUP is turned into SIGINT by the wrapper instead
     signal.signal(signal.SIGINT, signal.SIG_DFL)
     signal.signal(signal.SIGHUP, signal.SIG_IGN)
+    try:   # Linux: SIGINT to Snakemake when the wrapper dies, also of SIGKILL (PR_SET_PDEATHSIG)
+        ctypes.CDLL(None).prctl(1, signal.SIGINT)
+    except (OSError, AttributeError):
+        pass
 
 
 class Watch:
