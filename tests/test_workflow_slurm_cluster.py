@@ -2,8 +2,8 @@
 missing, run as a one-node cluster on localhost with no accounting database (state, spool and
 logs in a temporary folder, private ports). The tiny preset (tests/data/tiny.yaml) goes through
 the README's cluster command and workflow/profiles/slurm as they are: a build, a job cancelled
-with scancel, a solver killed in its job, Ctrl-C, SIGTERM, a job past its runtime and a job
-lost by the plugin (slurmctld restarted) each end, in bounded time, with the
+with scancel, a solver killed in its job, Ctrl-C, SIGTERM, a SIGKILL of run.py, a job past its
+runtime and a job lost by the plugin (slurmctld restarted) each end, in bounded time, with the
 results of a local build or with an error that names the job.
 
 Installing needs root and apt. Where that fails the test fails under CI (CI=true) and is
@@ -38,7 +38,7 @@ TARGET = "all"
 #: how long a whole build may take here (three run jobs, the rest local): a hang fails the
 #: test instead of holding up CI
 BUILD_TIMEOUT = 420
-#: how long Snakemake may take to cancel its jobs and exit after Ctrl-C or SIGTERM
+#: how long Snakemake may take to cancel its jobs and exit after a stop
 STOP_TIMEOUT = 240
 
 
