@@ -120,8 +120,9 @@ class Numerics:
                             range=Range(0, 0.1), tag="delta0", sep="=", tag_at=10,
                             when=("shedding", "segment"))
     save_dt: float = setting(0.1, "interval between saved frames; fixed steps: a multiple of dt; "
-                                  "adaptive steps land on every save time, so it is also the "
-                                  "largest step taken", range=POSITIVE, tag="save", tag_at=7)
+                                  "adaptive steps land on every save time (unless dense), so it "
+                                  "is also the largest step taken", range=POSITIVE, tag="save",
+                             tag_at=7)
     newton_tol: float = setting(1e-10, "relative step tolerance of the Newton solve of fixed "
                                        "steps", range=POSITIVE, public=False)
     newton_maxit: int = setting(12, "most Newton iterations of a step",
@@ -151,6 +152,12 @@ class Numerics:
                           tag="atol", tag_at=3)
     dt_max: float = setting(0.1, "largest adaptive time step", range=Range(0, 1, lo_open=True),
                             mode="adaptive", tag="dtmax", tag_at=4)
+    dense: bool = setting(False, "adaptive steps do not land on the save times: each saved "
+                                 "frame is interpolated between the two accepted steps around "
+                                 "it (docs/method.md), so that dt_max, not save_dt, is the "
+                                 "largest step; the step is also kept below the time in which "
+                                 "the newest free-sheet element moves delta from the trailing "
+                                 "edge", mode="adaptive", tag="dense", omit=False, tag_at=4.5)
     dt_min: float = setting(1e-6, "smallest adaptive time step; a run whose error control "
                                   "needs a smaller one ends with status 'failed'",
                             range=Range(0, 1, lo_open=True), mode="adaptive", tag="dtmin",

@@ -8,6 +8,7 @@ import numpy as np
 
 from . import checkpoint as ckpt
 from .ranges import DEFAULTS
+from .dense import DenseOutput
 from .stepsize import AdaptiveSteps, FixedSteps, Stepper
 
 
@@ -17,8 +18,9 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None
     """Step `sim` to t_end, saving a frame at every t_start + k save_dt (and at t_end).
 
     Steps are error-controlled (`_adaptive`) unless sim.num.fixed_step, when they are
-    sim.num.dt on a fixed grid (`_fixed`); `solver.stepsize.Stepper` takes them. Each frame records the steps taken since the
-    previous one and their smallest and largest size. With `checkpoint` (a path), the
+    sim.num.dt on a fixed grid (`_fixed`); `solver.stepsize.Stepper` takes them. Each frame
+    records the steps taken since the previous one and their smallest and largest size
+    (none, NaN, for a dense-output frame that shares its step with the one before). With `checkpoint` (a path), the
     full state is written there every `checkpoint_every` wall seconds; if the file exists
     and its `meta` matches, the run resumes from it (bitwise identical to an uninterrupted
     run). With a list `snapshots` and wake_save_dt > 0, a snapshot of the free sheet
@@ -106,8 +108,10 @@ class _Loop:
             self.save_frame(first=True)
         return pos
 
-    def save_frame(self, first=False):
-        f = self.sim.frame()
+    def save_frame(self, f=None, first=False):
+        """Append the frame f (default: the current state's) with the step statistics."""
+        if f is None:
+            f = self.sim.frame()
         f["wall_time"] = time.perf_counter() - self.wall0 if not first else 0.0
         f["steps_per_save"] = self.n_interval
         f["h_min"] = self.h_lo if self.n_interval else np.nan
@@ -116,6 +120,12 @@ class _Loop:
         self._interval_reset()
         if self.snap_every and (len(self.frames) - 1) % self.snap_every == 0:
             self.snapshot()
+
+    def snapshot_times(self, saves):
+        """The save times (saves[i - 1] is frame i's) that carry a free-sheet snapshot."""
+        if not self.snap_every:
+            return []
+        return [saves[i - 1] for i in range(self.snap_every, len(saves) + 1, self.snap_every)]
 
     def snapshot(self, last=False):
         """Append a free-sheet snapshot (at the last frame only if it has none yet)."""
@@ -169,36 +179,59 @@ def _fixed(loop, resumed):
 
 
 def _adaptive(loop, resumed):
-    """Error-controlled steps (solver.stepsize) that land exactly on every save time and on
-    the kinematics' breakpoints (where Theta or C is not smooth)."""
+    """Error-controlled steps (solver.stepsize) that land exactly on the kinematics'
+    breakpoints (where Theta or C is not smooth) and on every save time; with
+    `Numerics.dense`, only on the free-sheet snapshot times and t_end, the frames between
+    accepted steps interpolated (`solver.dense`)."""
     sim, num = loop.sim, loop.sim.num
-    ctrl = AdaptiveSteps(num.dt, num.dt_min, num.dt_max)
+    dense = num.dense
+    ctrl = AdaptiveSteps(num.dt, num.dt_min, num.dt_max, dense=dense)
     stepper = Stepper(sim, ctrl)
     n_save = max(1, int(round((loop.t_end - loop.t_start) / loop.save_dt)))
     saves = loop.t_start + loop.save_dt * np.arange(1, n_save + 1)
     saves = saves[saves < loop.t_end - 1e-9 * loop.save_dt].tolist() + [loop.t_end]
+    lands = sorted(set(loop.snapshot_times(saves) + [loop.t_end])) if dense else saves
     kin_breaks = sim.breakpoints()
-    k = 0
+    out = DenseOutput(sim, kin_breaks) if dense else None
+    k = j = 0
     if resumed is not None:
-        k = resumed["k"]
+        k = j = resumed["k"]
         ctrl.set_state(resumed["ctrl"])
         loop.n_interval, loop.h_lo, loop.h_hi = resumed["interval"]
+        if dense:
+            j = resumed["j"]
+            out.set_state(resumed["steps"])
+            if resumed["grid"] is not None:
+                sim.set_grid(*resumed["grid"])
+    elif dense:
+        out.accepted()
     while k < len(saves):
-        T = saves[k]
+        T = lands[j]
         stops = [b for b in kin_breaks if sim.t < b < T - 1e-12] + [T]
         h, why = stepper.step(stops[0])
         if h is None:
             return "failed", why
         loop.took(h)
-        saved = sim.t == T
-        if saved:
-            loop.save_frame()
+        if dense:
+            out.accepted()
+        while k < len(saves) and saves[k] <= sim.t:
+            loop.save_frame(out.frame_at(saves[k]) if dense else None)
             k += 1
-        # checkpoints only at save times, where the trailing-edge grid starts afresh: a
-        # resumed run then repeats the same operations
-        loop.tick(dict(k=k, ctrl=ctrl.get_state(),
-                       interval=[loop.n_interval, loop.h_lo, loop.h_hi]) if saved else None,
-                  k == len(saves), can_checkpoint=saved)
+        landed = sim.t == T
+        if landed:
+            j += 1
+        # checkpoints where a resumed run repeats the same operations: landing, at save
+        # times, where the trailing-edge grid starts afresh; dense, after any step, with the
+        # grid and the steps the frames are interpolated from
+        position = None
+        if dense:
+            position = dict(k=k, j=j, ctrl=ctrl.get_state(), steps=out.get_state(),
+                            grid=sim.grid_layout(),
+                            interval=[loop.n_interval, loop.h_lo, loop.h_hi])
+        elif landed:
+            position = dict(k=k, ctrl=ctrl.get_state(),
+                            interval=[loop.n_interval, loop.h_lo, loop.h_hi])
+        loop.tick(position, k == len(saves), can_checkpoint=position is not None)
     return "completed", ""
 
 

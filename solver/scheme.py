@@ -7,7 +7,8 @@ One step t -> t + h of `solver.simulation.Simulation` takes from here:
     d_t y^{n+1} = a0 y^{n+1} + a1 y^n + a2 y^{n-1} (BDF1 on the first step);
   * `BDF2.predict`: zeta and d_t zeta extrapolated to t + h, Newton's initial guess;
   * `BDF2.local_error`: the corrector-predictor difference, scaled to the tolerance;
-  * `BDF2.reuse_jacobian`: whether the stored inverse Jacobian still fits the step.
+  * `BDF2.reuse_jacobian`: whether the stored inverse Jacobian still fits the step;
+  * `hermite`, `lagrange_weights`: the interpolants of dense output between accepted steps.
 The state the scheme works on (zeta, d_t zeta at the last two steps, the last step h_prev)
 belongs to the simulation and its checkpoint; a `BDF2` holds only fixed operators and
 scratch. Which steps are accepted is `solver.stepsize`'s business.
@@ -149,3 +150,25 @@ class BDF2:
         error tolerance, at the absolute step tolerance `Numerics.newton_tol`."""
         weighted = not numerics.fixed_step
         return weighted, NEWTON_FRACTION if weighted else numerics.newton_tol
+
+
+def hermite(Z0, V0, Z1, V1, h, s):
+    """Cubic Hermite interpolant of zeta at t0 + s h, 0 <= s <= 1, from zeta and d_t zeta at
+    the accepted steps t0 (Z0, V0) and t0 + h (Z1, V1): exact for a cubic motion; with the
+    BDF2 derivatives (second-order accurate) its error is O(h^3), the step's local error."""
+    r = 1.0 - s
+    return ((1.0 + 2.0 * s) * r * r * Z0 + s * r * r * h * V0 + s * s * (3.0 - 2.0 * s) * Z1
+            - s * s * r * h * V1)
+
+
+def lagrange_weights(ts, t):
+    """Weights w_i with sum_i w_i y(ts[i]) the polynomial through the points (ts[i], y_i)
+    (two: linear, three: quadratic) at t."""
+    w = []
+    for i, ti in enumerate(ts):
+        c = 1.0
+        for j, tj in enumerate(ts):
+            if j != i:
+                c *= (t - tj) / (ti - tj)
+        w.append(c)
+    return w

@@ -543,32 +543,79 @@ class Simulation:
                    prox_t_shed=float(self.tw[k]), prox_radius=float(np.sqrt(d2[0])))
         return out
 
-    def fold(self):
-        """How close the membrane is to folding: the smallest tension T0 + R3 (ds/dalpha - 1)
-        (negative: compressed, which a membrane without bending rigidity cannot sustain) and
-        the largest turning angle between adjacent panels of the node polyline, with the
-        alpha of its node (pi: the membrane folds back on itself between two nodes), and how
-        close the polyline comes to itself (`membrane.self_gap`, in panel lengths) with the
-        alpha of the first of the two panels."""
-        tmin = tension_min(self.acc_sa, self.T0, self.R3)
-        turn, j = turn_max(self.Z1)
-        gap, i, _ = self_gap(self.Z1)
+    def fold(self, Z, sa):
+        """How close the membrane Z (stretch sa = |d_alpha zeta|) is to folding: the smallest
+        tension T0 + R3 (ds/dalpha - 1) (negative: compressed, which a membrane without
+        bending rigidity cannot sustain) and the largest turning angle between adjacent
+        panels of the node polyline, with the alpha of its node (pi: the membrane folds back
+        on itself between two nodes), and how close the polyline comes to itself
+        (`membrane.self_gap`, in panel lengths) with the alpha of the first of the two
+        panels."""
+        tmin = tension_min(sa, self.T0, self.R3)
+        turn, j = turn_max(Z)
+        gap, i, _ = self_gap(Z)
         return dict(tension_min=float(tmin), turn_max=float(turn), turn_alpha=float(self.alpha[j]),
                     self_gap=float(gap),
                     self_gap_alpha=float(0.5 * (self.alpha[i] + self.alpha[i + 1])) if i >= 0
                     else np.nan)
 
-    def frame(self):
-        """Diagnostics of the current state (one saved row)."""
+    def shape_diagnostics(self, Z, sa):
+        """The part of a frame that the membrane's shape Z (stretch sa) alone fixes: its
+        nodes, the trailing edge's angle and chord, and `fold`."""
+        zte = Z[-1]
+        return dict(x=Z.real.copy(), y=Z.imag.copy(), theta=float(np.angle(zte + 1.0)),
+                    chord=float(abs(zte + 1.0)), **self.fold(Z, sa))
+
+    def stretch(self, Z):
+        """|d_alpha zeta| at the nodes of a membrane shape Z."""
+        return np.abs(self.ops.D @ Z)
+
+    def flow_diagnostics(self):
+        """The part of a frame that the flow of the accepted solve fixes: pressure jump,
+        bound vorticity, forces and bound circulation."""
         sa, shat, nhat, p, ps = self.acc_sa, self.acc_shat, self.acc_nhat, self.acc_p, self.acc_ps
         F, F0 = forces(ps, nhat, shat, sa, self.ops.wcheb, self.q)
-        zte = self.Z1[-1]
-        return dict(t=self.t, x=self.Z1.real.copy(), y=self.Z1.imag.copy(), p=p.copy(),
-                    gamma=self.q.copy(), lift=F.imag, drag=F.real, lift_noLES=F0.imag,
-                    drag_noLES=F0.real, theta=float(np.angle(zte + 1.0)),
-                    chord=float(abs(zte + 1.0)), gamma_bound=self.gamma_bound,
-                    n_wake=self.nw, n_absorbed=self.n_absorbed, **self.proximity(),
-                    **self.fold())
+        return dict(p=p.copy(), gamma=self.q.copy(), lift=F.imag, drag=F.real,
+                    lift_noLES=F0.imag, drag_noLES=F0.real, gamma_bound=self.gamma_bound)
+
+    def sheet_diagnostics(self):
+        """The part of a frame that counts or picks free-sheet elements: their number, the
+        absorbed ones and the one nearest the membrane (`proximity`)."""
+        return dict(n_wake=self.nw, n_absorbed=self.n_absorbed, **self.proximity())
+
+    def frame(self):
+        """Diagnostics of the current state (one saved row)."""
+        return frame_row(self.t, self.shape_diagnostics(self.Z1, self.acc_sa),
+                         self.flow_diagnostics(), self.sheet_diagnostics())
+
+    def sheet_step(self):
+        """The time in which the newest free-sheet element, at its velocity relative to the
+        trailing edge, moves one blob radius delta away (inf without a free sheet): a step
+        below it sheds elements at most about delta apart, the free sheet's own
+        resolution (`stepsize.AdaptiveSteps` with `Numerics.dense`)."""
+        if self.nw == 0:
+            return math.inf
+        speed = abs(self.uw[self.nw - 1] - self.V1[-1])
+        return self.num.delta / speed if speed > 0.0 else math.inf
+
+    def grid_layout(self):
+        """(t0, dt, n) of the precomputed trailing-edge grid (`set_grid`), or None."""
+        g = self._grid
+        return None if g is None else (g[0], g[1], g[2].size - 1)
+
+
+#: The series of a saved row, in their order (`frame_row`).
+FRAME_KEYS = ("t", "x", "y", "p", "gamma", "lift", "drag", "lift_noLES", "drag_noLES", "theta",
+              "chord", "gamma_bound", "n_wake", "n_absorbed", "prox_dist", "prox_alpha",
+              "prox_t_shed", "prox_radius", "tension_min", "turn_max", "turn_alpha", "self_gap",
+              "self_gap_alpha")
+
+
+def frame_row(t, shape, flow, sheet):
+    """One saved row at time t from its three parts (`Simulation.shape_diagnostics`,
+    `flow_diagnostics`, `sheet_diagnostics`), in the order of FRAME_KEYS."""
+    row = dict(t=t, **shape, **flow, **sheet)
+    return {k: row[k] for k in FRAME_KEYS}
 
 
 class PrescribedShape(Simulation):

@@ -18,6 +18,13 @@ dt_min. GROW_MAX < 1 + sqrt(2) keeps variable-step BDF2 zero-stable. A proposed 
 below HOLD is not taken, so that calm stretches run at a constant step and the quasi-Newton
 Jacobian stays valid.
 
+With dense output (`Numerics.dense`) the steps need not land on the save times, and two
+bounds keep long steps honest: the free sheet's, `Simulation.sheet_step` (the newest
+element moves at most SHEET_SPACING blob radii away from the trailing edge per step: the
+sheet is shed no coarser than it is resolved), and the trailing-edge grid laid out at most
+GRID_STEPS steps ahead (a far target would lay out thousands of positions each time the
+step changes).
+
 `FixedSteps`, the constant proposal dt with no error estimate: a failed solve is retried as
 two half steps, at most `max_halvings` deep, so the run stays on the grid t_start + n dt.
 """
@@ -30,6 +37,8 @@ GROW_MAX = 2.0
 SHRINK_MIN = 0.2
 HOLD = 1.2
 _K = 3.0
+SHEET_SPACING = 1.0
+GRID_STEPS = 64
 _EPS = 1e-10
 
 
@@ -44,12 +53,13 @@ class Plan:
 
 class AdaptiveSteps:
     """Error-controlled steps that land exactly on the target; its state is part of a
-    checkpoint (`get_state`)."""
+    checkpoint (`get_state`). `dense`: the bounds of dense output (module docstring)."""
 
     estimates = True
 
-    def __init__(self, h0, dt_min, dt_max):
+    def __init__(self, h0, dt_min, dt_max, dense=False):
         self.dt_min, self.dt_max = float(dt_min), float(dt_max)
+        self.dense = bool(dense)
         self.h = min(max(float(h0), self.dt_min), self.dt_max)
         self.err_prev = 1.0
 
@@ -59,11 +69,14 @@ class AdaptiveSteps:
         h = self.h
         if sim.h_prev is not None:
             h = min(h, GROW_MAX * sim.h_prev)
+        if self.dense:
+            h = max(min(h, SHEET_SPACING * sim.sheet_step()), self.dt_min)
         r = target - sim.t
         n_left = max(1, math.ceil(r / h * (1.0 - 1e-9)))
         h = r / n_left
         if not sim.on_grid(sim.t + h):
-            sim.set_grid(sim.t, h, n_left)   # trailing edge at these steps in one call
+            # trailing edge at these steps in one call
+            sim.set_grid(sim.t, h, min(n_left, GRID_STEPS) if self.dense else n_left)
         return Plan(h, [(h, 0)], n_left == 1)
 
     def accepted(self, h, att):
