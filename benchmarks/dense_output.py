@@ -20,7 +20,12 @@ against the default, which lands on every save time.
 3. sample: the 24 tacks of benchmarks/sample_speed.py to t_f, same columns summarised: median
    wall, total steps, and the largest relative differences of y_dist, y_defl, lift and t1 from
    the default (runs that flip or oscillate in one mode and not in the other are named).
-With --write, the tables go into docs/performance.md (block dense_output).
+4. wagner: Wagner's impulsive start (benchmarks/wagner_table.py's case) by mode: the largest
+   error of L(t)/(2 pi sin A) against Phi(t) at the tabulated t >= 2; and Kelvin's theorem in
+   a dense tack (the calm one to t = 100, dt_max = 1): |Gamma_b + the free sheet's total| at
+   every free-sheet snapshot (where the steps land), over the largest |Gamma_b|.
+With --write, the tables of parts 1-3 go into docs/performance.md (block dense_output), part
+4's into block dense_output_wagner.
 """
 import argparse
 import os
@@ -35,7 +40,8 @@ from _machine import machine, write_block  # noqa: E402
 from sample_speed import sample  # noqa: E402
 from step_profile import RUNS  # noqa: E402
 
-from solver.api import simulate_steady, simulate_tack  # noqa: E402
+from solver.api import WAGNER_PHI, simulate_impulsive_plate, simulate_steady, simulate_tack  # noqa: E402,E501
+from solver.io import unpack_snapshots  # noqa: E402
 from solver.diagnostics import summarize  # noqa: E402
 from solver.forces import forces  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
@@ -218,10 +224,38 @@ def part_sample(dt_maxes, tf):
     return lines
 
 
+def part_wagner(dt_maxes):
+    lines = ["| mode | largest Wagner error at t >= 2 | at t = 1 |", "|---|---|---|"]
+    for mode, (num, spacing) in modes(dt_maxes).items():
+        kept, stepsize.SHEET_SPACING = stepsize.SHEET_SPACING, spacing
+        try:
+            t, p, _, _ = simulate_impulsive_plate(2.0, 20.0, num)
+        finally:
+            stepsize.SHEET_SPACING = kept
+        errs = {tt: np.interp(tt, t, p) / phi - 1 for tt, phi in WAGNER_PHI.items()}
+        late = max(abs(e) for tt, e in errs.items() if tt >= 2.0)
+        lines.append(f"| {mode} | {100 * late:.2f} % | {100 * errs[1.0]:+.2f} % |")
+        print(lines[-1], flush=True)
+    p = RUNS["calm"]
+    r, _ = tack(steady_of(p), p, 100.0, Numerics(dense=True, dt_max=max(dt_maxes)))
+    S = r.series
+    worst = 0.0
+    for snap in unpack_snapshots(r.wake_snapshots):
+        i = int(np.argmin(np.abs(S["t"] - snap["t"])))
+        assert S["t"][i] == snap["t"]
+        worst = max(worst, abs(S["gamma_bound"][i] + snap["gamma"].sum()))
+    lines += ["", f"Kelvin, dense tack (calm, t_f = 100, dt_max = {max(dt_maxes):g}), at its "
+              f"{len(unpack_snapshots(r.wake_snapshots))} free-sheet snapshots: largest "
+              f"|Gamma_b + sum Gamma_wake| / max |Gamma_b| = "
+              f"{worst / np.abs(S['gamma_bound']).max():.1e}"]
+    print(lines[-1], flush=True)
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--parts", nargs="+", choices=("interpolation", "calm", "sample"),
-                    default=["interpolation", "calm", "sample"])
+    ap.add_argument("--parts", nargs="+", choices=("interpolation", "calm", "sample", "wagner"),
+                    default=["interpolation", "calm", "sample", "wagner"])
     ap.add_argument("--tf", type=float, default=500.0)
     ap.add_argument("--dt-max", type=float, nargs="+", default=[0.1, 0.3, 1.0])
     ap.add_argument("--write", action="store_true")
@@ -235,8 +269,13 @@ def main():
         lines += part_calm(args.dt_max, args.tf) + [""]
     if "sample" in args.parts:
         lines += part_sample(args.dt_max, args.tf) + [""]
-    if args.write:
+    if args.write and len(lines) > 2:
         write_block(ROOT / "docs" / "performance.md", "dense_output", "\n".join(lines).rstrip())
+    if "wagner" in args.parts:
+        wagner = [lines[0], ""] + part_wagner(args.dt_max)
+        if args.write:
+            write_block(ROOT / "docs" / "performance.md", "dense_output_wagner",
+                        "\n".join(wagner))
 
 
 if __name__ == "__main__":

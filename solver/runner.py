@@ -7,8 +7,8 @@ import time
 import numpy as np
 
 from . import checkpoint as ckpt
-from .ranges import DEFAULTS
 from .dense import DenseOutput
+from .ranges import DEFAULTS
 from .stepsize import AdaptiveSteps, FixedSteps, Stepper
 
 
@@ -20,10 +20,10 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None
     Steps are error-controlled (`_adaptive`) unless sim.num.fixed_step, when they are
     sim.num.dt on a fixed grid (`_fixed`); `solver.stepsize.Stepper` takes them. Each frame
     records the steps taken since the previous one and their smallest and largest size
-    (none, NaN, for a dense-output frame that shares its step with the one before). With `checkpoint` (a path), the
-    full state is written there every `checkpoint_every` wall seconds; if the file exists
-    and its `meta` matches, the run resumes from it (bitwise identical to an uninterrupted
-    run). With a list `snapshots` and wake_save_dt > 0, a snapshot of the free sheet
+    (none, NaN, for a dense-output frame that shares its step with the one before). With
+    `checkpoint` (a path), the full state is written there every `checkpoint_every` wall
+    seconds; if the file exists and its `meta` matches, the run resumes from it (bitwise
+    identical to an uninterrupted run). With a list `snapshots` and wake_save_dt > 0, a snapshot of the free sheet
     (`wake_snapshot`) is appended to it at the first frame and then every wake_save_dt
     (rounded to a whole number of frames), and at the last frame.
     Returns (frames, status, reason) with status 'completed' or 'failed'.
@@ -136,12 +136,14 @@ class _Loop:
         self.snapshots.append(wake_snapshot(self.sim))
 
     def tick(self, position, done, can_checkpoint=True):
-        """Checkpoint and progress between steps; position is what `resume` gives back."""
+        """Checkpoint and progress between steps; position (or a function that builds it)
+        is what `resume` gives back."""
         now = time.perf_counter()
         sim = self.sim
         if (self.checkpoint is not None and can_checkpoint and not done
                 and now - self.last_ckpt > self.checkpoint_every):
-            ckpt.save(self.checkpoint, sim, self.frames, position, self.meta,
+            ckpt.save(self.checkpoint, sim, self.frames,
+                      position() if callable(position) else position, self.meta,
                       self.snapshots if self.snap_every else None)
             self.last_ckpt = time.perf_counter()
         if self.progress and now - self.last_print > self.every:
@@ -225,7 +227,8 @@ def _adaptive(loop, resumed):
         # grid and the steps the frames are interpolated from
         position = None
         if dense:
-            position = dict(k=k, j=j, ctrl=ctrl.get_state(), steps=out.get_state(),
+            def position(k=k, j=j):     # built only when a checkpoint is written
+                return dict(k=k, j=j, ctrl=ctrl.get_state(), steps=out.get_state(),
                             grid=sim.grid_layout(),
                             interval=[loop.n_interval, loop.h_lo, loop.h_hi])
         elif landed:
