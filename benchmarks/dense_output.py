@@ -20,12 +20,13 @@ against the default, which lands on every save time.
 3. sample: the 24 tacks of benchmarks/sample_speed.py to t_f, same columns summarised: median
    wall, total steps, and the largest relative differences of y_dist, y_defl, lift and t1 from
    the default (runs that flip or oscillate in one mode and not in the other are named).
-4. wagner: Wagner's impulsive start (benchmarks/wagner_table.py's case) by mode: the largest
-   error of L(t)/(2 pi sin A) against Phi(t) at the tabulated t >= 2; and Kelvin's theorem in
-   a dense tack (the calm one to t = 100, dt_max = 1): |Gamma_b + the free sheet's total| at
-   every free-sheet snapshot (where the steps land), over the largest |Gamma_b|.
-With --write, the tables of parts 1-3 go into docs/performance.md (block dense_output), part
-4's into block dense_output_wagner.
+4. criteria: by mode, the work-precision cases of benchmarks/work_precision.py (its
+   functions and references): (a) Wagner's start, the largest error at t >= 2; (c) the
+   marginal flip time against fixed steps dt = 0.00125; (d) the heavy run's y_dist and lift
+   against dt = 0.0025; and Kelvin's theorem in a dense tack (the calm one to t = 100, the
+   largest dt_max): |Gamma_b + the free sheet's total| at every free-sheet snapshot (where
+   the steps land), over the largest |Gamma_b|.
+With --write, each part's table goes into docs/performance.md (block dense_output_<part>).
 """
 import argparse
 import os
@@ -37,10 +38,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
+import work_precision as wp  # noqa: E402
 from sample_speed import sample  # noqa: E402
 from step_profile import RUNS  # noqa: E402
 
-from solver.api import WAGNER_PHI, simulate_impulsive_plate, simulate_steady, simulate_tack  # noqa: E402,E501
+from solver.api import simulate_steady, simulate_tack  # noqa: E402
 from solver.io import unpack_snapshots  # noqa: E402
 from solver.diagnostics import summarize  # noqa: E402
 from solver.forces import forces  # noqa: E402
@@ -154,7 +156,8 @@ def part_interpolation(dt_maxes, tf=60.0):
             same = all(np.array_equal(r.series[k], plain.series[k], equal_nan=True)
                        for k in ("x", "y", "lift", "p"))
             ez, el, n = interpolation_errors(r, refs, num)
-            row = f"| {name} | {d:g} | {n} | {ez:.3g} | {el:.2e} |" + ("" if same else " (run changed!)")
+            row = (f"| {name} | {d:g} | {n} | {ez:.3g} | {el:.2e} |"
+                   + ("" if same else " (the references changed the run)"))
             lines.append(row)
             print(row, flush=True)
     return lines
@@ -193,8 +196,14 @@ def _f(x, fmt=".4f"):
     return "—" if x is None else format(x, fmt)
 
 
+#: The sample's reference: the default at a tolerance ten times tighter (its own error).
+REFERENCE = "default at rtol = 3e-5, atol = 3e-6"
+KEYS = ("y_dist", "y_defl", "lift", "t1")
+
+
 def part_sample(dt_maxes, tf):
     ms = modes(dt_maxes)
+    ms[REFERENCE] = (Numerics(rtol=3e-5, atol=3e-6), stepsize.SHEET_SPACING)
     out = {m: [] for m in ms}
     steadies = {}
     for p in sample():
@@ -204,38 +213,63 @@ def part_sample(dt_maxes, tf):
         for mode, (num, spacing) in ms.items():
             r, wall = tack(steadies[key], p, tf, num, spacing)
             out[mode].append(summary_row(r, wall))
-        print(p, " | ".join(f"{m}: {out[m][-1]['wall']:.2f} s {out[m][-1]['steps']} "
-                            f"{out[m][-1]['flip']}" for m in ms), flush=True)
-    base = out["default (landing)"]
-    lines = [f"24-run sample of benchmarks/sample_speed.py to t_f = {tf:g}:", "",
-             "| mode | median wall s | total steps | max rel. diff. y_dist | y_defl | lift "
-             "| t1 | runs of another class or oscillation flag |",
-             "|---|---|---|---|---|---|---|---|"]
+        print(len(out[REFERENCE]) - 1, p, " | ".join(
+            f"{m}: {o[-1]['wall']:.2f} s {o[-1]['steps']} {o[-1]['flip']} "
+            f"y_dist {o[-1]['y_dist']:.6f} t1 {_f(o[-1]['t1'])}" for m, o in out.items()),
+            flush=True)
+    base, ref = out["default (landing)"], out[REFERENCE]
+
+    def worst(rows, against):
+        d = {k: [rel(r[k], b[k]) for r, b in zip(rows, against)] for k in KEYS}
+        return {k: (np.nanmax(v), int(np.nanargmax(v))) for k, v in d.items()}
+
+    lines = [f"24-run sample of benchmarks/sample_speed.py to t_f = {tf:g} (runs numbered 0-23 "
+             "in its order); the largest relative difference over the runs (and the run), "
+             "against the default and against the default at a tenth of its tolerance "
+             f"({REFERENCE}):",
+             "",
+             "| mode | median wall s | total steps | against the default: y_dist, y_defl, lift, t1 "
+             "| against the reference: y_dist, y_defl, lift, t1 | runs of another class or "
+             "oscillation flag than the default |", "|---|---|---|---|---|---|"]
     for mode, rows in out.items():
-        d = {k: max(rel(r[k], b[k]) for r, b in zip(rows, base)) for k in
-             ("y_dist", "y_defl", "lift", "t1")}
+        wd, wr = worst(rows, base), worst(rows, ref)
         other = [i for i, (r, b) in enumerate(zip(rows, base))
                  if r["flip"] != b["flip"] or r["osc"] != b["osc"]]
+        cells = [", ".join(f"{w[k][0]:.1e} ({w[k][1]})" for k in KEYS) for w in (wd, wr)]
         lines.append(f"| {mode} | {np.median([r['wall'] for r in rows]):.2f} | "
-                     f"{sum(r['steps'] for r in rows)} | {d['y_dist']:.1e} | {d['y_defl']:.1e} "
-                     f"| {d['lift']:.1e} | {d['t1']:.1e} | "
+                     f"{sum(r['steps'] for r in rows)} | {cells[0]} | {cells[1]} | "
                      f"{', '.join(map(str, other)) or 'none'} |")
         print(lines[-1], flush=True)
     return lines
 
 
-def part_wagner(dt_maxes):
-    lines = ["| mode | largest Wagner error at t >= 2 | at t = 1 |", "|---|---|---|"]
+#: The work-precision cases (c) and (d) of benchmarks/work_precision.py and the steps of their
+#: fixed-step references there.
+REFERENCE_DT = {"c": 0.00125, "d": 0.0025}
+
+
+def part_criteria(dt_maxes):
+    cases = {}
+    for case, dt in REFERENCE_DT.items():
+        q = wp.TACKS[case]
+        steady = simulate_steady(q["R3"], q["T0"], q["A"], progress=False)
+        cases[case] = (steady, wp.tack(case, wp.reference_numerics(dt, Numerics().R2), steady))
+    lines = ["| mode | (a) Wagner, largest error at t >= 2 | (c) marginal flip time | "
+             "(d) heavy: y_dist, lift |", "|---|---|---|---|"]
     for mode, (num, spacing) in modes(dt_maxes).items():
         kept, stepsize.SHEET_SPACING = stepsize.SHEET_SPACING, spacing
         try:
-            t, p, _, _ = simulate_impulsive_plate(2.0, 20.0, num)
+            a = wp.wagner(num)["err"]
+            err = {case: (wp.error(case, wp.tack(case, num, steady), ref), ref)
+                   for case, (steady, ref) in cases.items()}
         finally:
             stepsize.SHEET_SPACING = kept
-        errs = {tt: np.interp(tt, t, p) / phi - 1 for tt, phi in WAGNER_PHI.items()}
-        late = max(abs(e) for tt, e in errs.items() if tt >= 2.0)
-        lines.append(f"| {mode} | {100 * late:.2f} % | {100 * errs[1.0]:+.2f} % |")
+        lines.append(f"| {mode} | {100 * a:.2f} % | {100 * err['c'][0]:.3f} % | "
+                     f"{100 * err['d'][0]:.3f} % |")
         print(lines[-1], flush=True)
+    lines += ["", "References (benchmarks/work_precision.py): fixed segment steps, (c) dt = "
+              f"{REFERENCE_DT['c']:g}, t_cross = {cases['c'][1]['t_cross']:.4f}; (d) dt = "
+              f"{REFERENCE_DT['d']:g}; the steady shapes and runs at the default R2."]
     p = RUNS["calm"]
     r, _ = tack(steady_of(p), p, 100.0, Numerics(dense=True, dt_max=max(dt_maxes)))
     S = r.series
@@ -252,30 +286,28 @@ def part_wagner(dt_maxes):
     return lines
 
 
+PARTS = {"interpolation": part_interpolation, "calm": part_calm, "sample": part_sample,
+         "criteria": part_criteria}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--parts", nargs="+", choices=("interpolation", "calm", "sample", "wagner"),
-                    default=["interpolation", "calm", "sample", "wagner"])
-    ap.add_argument("--tf", type=float, default=500.0)
+    ap.add_argument("--parts", nargs="+", choices=tuple(PARTS), default=list(PARTS))
+    ap.add_argument("--tf", type=float, default=500.0,
+                    help="final time of the calm tack and of the sample's (default 500)")
     ap.add_argument("--dt-max", type=float, nargs="+", default=[0.1, 0.3, 1.0])
-    ap.add_argument("--write", action="store_true")
+    ap.add_argument("--write", action="store_true",
+                    help="put each part's table into docs/performance.md")
     args = ap.parse_args()
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
-    lines = [f"machine: {machine()}", ""]
-    print(lines[0], flush=True)
-    if "interpolation" in args.parts:
-        lines += part_interpolation(args.dt_max) + [""]
-    if "calm" in args.parts:
-        lines += part_calm(args.dt_max, args.tf) + [""]
-    if "sample" in args.parts:
-        lines += part_sample(args.dt_max, args.tf) + [""]
-    if args.write and len(lines) > 2:
-        write_block(ROOT / "docs" / "performance.md", "dense_output", "\n".join(lines).rstrip())
-    if "wagner" in args.parts:
-        wagner = [lines[0], ""] + part_wagner(args.dt_max)
+    head = f"machine: {machine()}"
+    print(head, flush=True)
+    for name in args.parts:
+        f = PARTS[name]
+        lines = f(args.dt_max, args.tf) if name in ("calm", "sample") else f(args.dt_max)
         if args.write:
-            write_block(ROOT / "docs" / "performance.md", "dense_output_wagner",
-                        "\n".join(wagner))
+            write_block(ROOT / "docs" / "performance.md", f"dense_output_{name}",
+                        "\n".join([head, ""] + lines))
 
 
 if __name__ == "__main__":

@@ -23,9 +23,9 @@ def run(sim, t_end, save_dt, progress=True, label="", every=5.0, checkpoint=None
     (none, NaN, for a dense-output frame that shares its step with the one before). With
     `checkpoint` (a path), the full state is written there every `checkpoint_every` wall
     seconds; if the file exists and its `meta` matches, the run resumes from it (bitwise
-    identical to an uninterrupted run). With a list `snapshots` and wake_save_dt > 0, a snapshot of the free sheet
-    (`wake_snapshot`) is appended to it at the first frame and then every wake_save_dt
-    (rounded to a whole number of frames), and at the last frame.
+    identical to an uninterrupted run). With a list `snapshots` and wake_save_dt > 0, a
+    snapshot of the free sheet (`wake_snapshot`) is appended to it at the first frame and
+    then every wake_save_dt (rounded to a whole number of frames), and at the last frame.
     Returns (frames, status, reason) with status 'completed' or 'failed'.
     """
     num = sim.num

@@ -543,14 +543,16 @@ class Simulation:
                    prox_t_shed=float(self.tw[k]), prox_radius=float(np.sqrt(d2[0])))
         return out
 
-    def fold(self, Z, sa):
-        """How close the membrane Z (stretch sa = |d_alpha zeta|) is to folding: the smallest
-        tension T0 + R3 (ds/dalpha - 1) (negative: compressed, which a membrane without
-        bending rigidity cannot sustain) and the largest turning angle between adjacent
-        panels of the node polyline, with the alpha of its node (pi: the membrane folds back
-        on itself between two nodes), and how close the polyline comes to itself
-        (`membrane.self_gap`, in panel lengths) with the alpha of the first of the two
-        panels."""
+    def fold(self, Z=None, sa=None):
+        """How close the membrane Z (stretch sa = |d_alpha zeta|; default: the current
+        state's) is to folding: the smallest tension T0 + R3 (ds/dalpha - 1) (negative:
+        compressed, which a membrane without bending rigidity cannot sustain) and the largest
+        turning angle between adjacent panels of the node polyline, with the alpha of its
+        node (pi: the membrane folds back on itself between two nodes), and how close the
+        polyline comes to itself (`membrane.self_gap`, in panel lengths) with the alpha of
+        the first of the two panels."""
+        if Z is None:
+            Z, sa = self.Z1, self.acc_sa
         tmin = tension_min(sa, self.T0, self.R3)
         turn, j = turn_max(Z)
         gap, i, _ = self_gap(Z)
