@@ -29,8 +29,15 @@ def steady_file(tmp_path_factory):
     return path
 
 
-def tack_cmd(steady, out, tf, every, fixed=True):
-    steps = ["--fixed-step", "--dt", str(NUM["dt"])] if fixed else ["--rtol", "1e-5", "--atol", "1e-6"]
+#: The steps of each kind of run: fixed, adaptive landing on the save times, and adaptive with
+#: dense output and steps up to five save intervals.
+STEPS = {"fixed": ["--fixed-step", "--dt", str(NUM["dt"])],
+         "adaptive": ["--rtol", "1e-5", "--atol", "1e-6"],
+         "dense": ["--rtol", "1e-5", "--atol", "1e-6", "--dense", "--dt-max", "0.5"]}
+
+
+def tack_cmd(steady, out, tf, every, steps="fixed"):
+    steps = STEPS[steps]
     return [sys.executable, "-m", "solver", "tack", "--initial", str(steady), "--R1", "1",
             "--tack-time", "10", "--xi", "0.2", "--tf", str(tf), "--m", str(NUM["m"]),
             *steps, "--save-dt", str(NUM["save_dt"]), "--checkpoint-every", str(every),
@@ -138,15 +145,17 @@ def test_every_attribute_is_declared_state_or_rebuilt(steady_file):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("fixed", [True, False], ids=["fixed", "adaptive"])
-def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path, fixed):
-    """Also for adaptive steps: the controller's state is part of the checkpoint."""
+@pytest.mark.parametrize("steps", list(STEPS))
+def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path, steps):
+    """Also for adaptive steps (the controller's state is part of the checkpoint) and with
+    dense output (checkpoints between save times, with the trailing-edge grid and the steps
+    the frames are interpolated from)."""
     tf = 400.0
     ref = tmp_path / "ref.h5"
-    subprocess.run(tack_cmd(steady_file, ref, tf, 1000, fixed) + ["--quiet"], check=True)
+    subprocess.run(tack_cmd(steady_file, ref, tf, 1000, steps) + ["--quiet"], check=True)
     out = tmp_path / "killed.h5"
     cp = tmp_path / "killed.h5.ckpt"
-    p = subprocess.Popen(tack_cmd(steady_file, out, tf, 0.2, fixed), stderr=subprocess.PIPE,
+    p = subprocess.Popen(tack_cmd(steady_file, out, tf, 0.2, steps), stderr=subprocess.PIPE,
                          text=True)
     t0 = time.time()
     while not cp.exists() and time.time() - t0 < 120:
@@ -157,7 +166,7 @@ def test_sigkill_and_resume_matches_uninterrupted(steady_file, tmp_path, fixed):
     os.kill(p.pid, signal.SIGKILL)
     p.wait()
     assert not out.exists()            # an interrupted run leaves only its checkpoint
-    done = subprocess.run(tack_cmd(steady_file, out, tf, 0.3, fixed), capture_output=True,
+    done = subprocess.run(tack_cmd(steady_file, out, tf, 0.3, steps), capture_output=True,
                           text=True)
     assert done.returncode == 0, done.stderr
     assert "resuming from checkpoint" in done.stderr
