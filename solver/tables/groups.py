@@ -15,6 +15,12 @@ rule, `solver.diagnostics.T_MIN_USABLE`), each with y_dist and the flip class of
   family joins the letter whose median log10(y_dist) is nearest to its own.
 
 "Flipped" in Table I means groups I and J, as in the paper's caption.
+
+Two views of the sweep (`VIEWS`): all usable runs, and the runs the paper could compute
+(`as_paper_could`). The paper's membrane has no bending rigidity; ours gains R2 once it is
+compressed (`t_bend`, bend_latch). In the paper-comparable view a sweep run whose membrane
+is first compressed before t = 150 stops there, as a run the paper could not compute; a run
+that failed before t = 150 is out of both views.
 """
 import numpy as np
 import pandas as pd
@@ -46,6 +52,63 @@ def usable_sweep(df, t_min=T_MIN):
     """Rows of runs.csv that enter the statistics: sweep runs with t_reached >= t_min."""
     df = sweep(df)
     return df[column(df, "t_reached") >= t_min] if len(df) else df
+
+
+#: The views of the sweep: name -> what the report calls it.
+VIEWS = {"all": "all runs", "paper": "paper-comparable"}
+#: Column of the compression table (`solver.tables.compression`) with the first saved time
+#: at which some tension is below -strain R3.
+COMPRESSED_COLUMN = "t_compressed_{strain:.0e}"
+
+
+def compressed_at(df, strain=None):
+    """First time each run of df is compressed, as a float array (NaN: never).
+
+    strain None: `t_bend` of a run with bend_latch (its first compressed step, tension
+    below -1e-9 R3), else the compression table's first saved time below -1e-9 R3. A
+    strain: the compression table's column for it (COMPRESSED_COLUMN; tension below
+    -strain R3 in a saved frame)."""
+    if strain is not None:
+        name = COMPRESSED_COLUMN.format(strain=strain)
+        if name not in df.columns:
+            raise ValueError(f"strain {strain:g}: no column {name} (merge the compression "
+                             "table into runs.csv first)")
+        return column(df, name)
+    latched = truthy(df["bend_latch"]).to_numpy() if "bend_latch" in df.columns else \
+        np.zeros(len(df), dtype=bool)
+    fallback = column(df, COMPRESSED_COLUMN.format(strain=1e-9))
+    return np.where(latched, column(df, "t_bend"), fallback)
+
+
+def as_paper_could(df, t_max=T_MIN, strain=None):
+    """runs.csv as the paper could have computed it: every sweep run compressed before
+    t_max (`compressed_at`) stops there, so its t_reached is the time of compression and
+    it drops out of the usable runs (`usable_sweep`). Other rows are unchanged."""
+    if not len(df):
+        return df
+    out = df.copy()
+    tc = compressed_at(out, strain)
+    cut = truthy(out["sweep"]).to_numpy() & (tc < t_max)
+    t = column(out, "t_reached")
+    out["t_reached"] = np.where(cut, np.fmin(t, tc), t)
+    return out
+
+
+def view(df, name, strain=None):
+    """runs.csv in one of VIEWS: as it is ('all') or as the paper could ('paper')."""
+    if name not in VIEWS:
+        raise ValueError(f"view {name!r}: not one of {', '.join(VIEWS)}")
+    return df if name == "all" else as_paper_could(df, strain=strain)
+
+
+def counts(df, t_min=T_MIN):
+    """The sweep's counts in df (a view of runs.csv): sweep runs, those out of the
+    statistics (t_reached < t_min), the usable ones and the flipped ones (I and J)."""
+    sw = sweep(df)
+    use = usable_sweep(df, t_min)
+    n_flip = int(flipped(assign(use)).sum()) if len(use) else 0
+    return {"sweep": int(len(sw)), "out": int(len(sw) - len(use)), "usable": int(len(use)),
+            "flipped": n_flip}
 
 
 def assign(df):

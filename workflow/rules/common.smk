@@ -36,6 +36,8 @@ TABLES = {
 TYPED_TABLES = {"runs": f"{RES}/tables/runs.parquet", "steady": f"{RES}/tables/steady.parquet"}
 #: The sweep runs' time series in one netCDF-4 file (solver.tables.sweep; target `export`).
 SWEEP_NC = f"{RES}/tables/sweep.nc"
+#: When each sweep run is first compressed, at several thresholds (solver.tables.compression).
+COMPRESSION_CSV = f"{RES}/tables/compression.csv"
 TABLE1_MD = f"{RES}/tables/table1.md"
 TABLE1_TEX = f"{RES}/tables/table1.tex"
 PAPER_CHECK = f"{RES}/paper_check.md"

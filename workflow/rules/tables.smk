@@ -1,5 +1,6 @@
 # Tables (results/tables), computed by solver/tables/: runs.csv, steady.csv and the same typed,
-# runs.parquet, steady.parquet (runs.py), table1 (table1.py) and sweep.nc (sweep.py).
+# runs.parquet, steady.parquet (runs.py), compression.csv (compression.py), table1 (table1.py)
+# and sweep.nc (sweep.py).
 # Tables run on the submitting host (localrules), not as cluster jobs: they only read finished runs.
 
 
@@ -7,6 +8,7 @@ localrules:
     runs_table,
     steady_table,
     make_table1,
+    compression_table,
     sweep_dataset,
 
 
@@ -49,9 +51,25 @@ rule steady_table:
         "../scripts/steady_table.py"
 
 
+rule compression_table:
+    input:
+        [tack_path(s) for s in SWEEP_RUNS],
+    output:
+        COMPRESSION_CSV,
+    log:
+        f"{LOGS}/tables/compression.log",
+    benchmark:
+        f"{BENCH}/tables/compression.tsv"
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/compression_table.py"
+
+
 rule make_table1:
     input:
         runs=TABLES["runs"],
+        compression=COMPRESSION_CSV,
         reference=REFERENCE_INPUT,
         source=module_source("solver.tables.table1"),
     output:
@@ -79,6 +97,7 @@ rule tables:
         TABLES.values(),
         TYPED_TABLES.values(),
         TABLE1_MD,
+        COMPRESSION_CSV,
 
 
 rule sweep_dataset:
