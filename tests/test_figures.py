@@ -267,7 +267,7 @@ def test_paper_check_report(data, tmp_path):
     table1.make(data / "runs.csv", tmp_path / "t1.csv", tmp_path / "t1.md", tmp_path / "t1.tex")
     tables = {"runs": str(data / "runs.csv"), "steady": str(data / "steady.csv"),
               "table1": str(tmp_path / "t1.csv")}
-    rows = paper_check.make(tables, tmp_path / "paper_check.md")
+    rows = paper_check.make(tables, tmp_path / "paper_check.md")["all"]
     ref = yaml.safe_load((ROOT / "config" / "paper_reference.yaml").read_text())
     assert len(rows) == len(ref["claims"]) + 36
     by_id = {r["id"]: r for r in rows}
@@ -286,7 +286,7 @@ def test_paper_check_report(data, tmp_path):
 
 def test_paper_check_without_tables(tmp_path):
     from solver.tables import paper_check
-    rows = paper_check.make({}, tmp_path / "pc.md")
+    rows = paper_check.make({}, tmp_path / "pc.md")["all"]
     assert rows and all(r["verdict"] == "untested" for r in rows)
 
 

@@ -150,3 +150,21 @@ def test_pairs_match_all_sweep_parameters():
         d = tabs["runs"].copy()
         d.loc[d["A"] == 10, k] = d.loc[d["A"] == 10, k] * 2 + 0.1
         assert pc.n_faster_smaller_A({"runs": d}) == 0, k
+
+
+def test_every_claim_in_both_views(tmp_path):
+    """A sweep run compressed before t = 150 is one the paper could not compute: it counts
+    among the failures in the paper-comparable view only."""
+    rows = []
+    for i, tb in enumerate((np.nan, 20.0, 140.0, 151.0)):
+        rows.append(dict(R1=100.0, R3=10.0, T0=0.1, A=5.0 + 5 * i, tack_time=10.0, xi=0.0,
+                         sigma=0, chord=2, sweep=True, status="completed", t_reached=500.0,
+                         y_dist=1.0, flip="not_flipped", t_bend=tb, bend_latch=True))
+    pd.DataFrame(rows).to_csv(tmp_path / "runs.csv", index=False)
+    by_view = pc.make({"runs": str(tmp_path / "runs.csv")}, tmp_path / "pc.md")
+    ours = {v: {r["id"]: r["ours"] for r in rs} for v, rs in by_view.items()}
+    assert (ours["all"]["n_failed"], ours["paper"]["n_failed"]) == (0, 2)
+    assert (ours["all"]["n_analysed"], ours["paper"]["n_analysed"]) == (4, 2)
+    assert ours["paper"]["failed_where"] == 1.0
+    md = (tmp_path / "pc.md").read_text()
+    assert "| ours (all runs) | verdict (all runs) | ours (paper-comparable) |" in md

@@ -4,7 +4,9 @@ The statements, the paper's values and the rule that judges each one come from
 config/paper_reference.yaml (`claims`, plus the 36 cells of Table I; its schema is
 workflow/schemas/paper_reference.schema.yaml); what we compute lives here, one small
 function per kind of claim, each taking the tables (runs.csv, steady.csv, table1.csv as
-DataFrames) and the claim's `args`. A claim's `check` names one of `CHECKS` and its
+DataFrames) and the claim's `args`. Every claim is judged in each view of
+`solver.tables.groups.VIEWS`: all runs, and the runs the paper could compute (runs.csv as
+`groups.as_paper_could` gives it, table1.csv's rows of that view). A claim's `check` names one of `CHECKS` and its
 `compare` one of `RULES`. A claim whose data are missing (e.g. the quick preset's short
 runs never reach t = 150) is reported as 'untested', not as agreement.
 """
@@ -17,6 +19,7 @@ import numpy as np
 from ..files import atomic_path
 from ..ranges import TACK_KEYS
 from . import groups, table1
+from .compression import merged
 from .frame import column, read_table
 
 TIMES = ("t1", "t2", "t3")
@@ -410,10 +413,29 @@ def _fmt(v):
     return str(v)
 
 
-def evaluate(tables, reference=table1.REFERENCE):
-    """One dict per claim (the YAML claims, then Table I's 36 cells)."""
+def _table1_of(t, view):
+    """The rows of a table1.csv of one view (a table without a view column is 'all')."""
+    if t.empty or "view" not in t.columns:
+        return t if view == "all" else t.iloc[0:0]
+    return t[t["view"].astype(str) == view].reset_index(drop=True)
+
+
+def _in_range(paper, lo, hi):
+    return (paper is not None and np.isfinite(paper) and np.isfinite(lo) and np.isfinite(hi)
+            and lo - 1e-9 <= paper <= hi + 1e-9)
+
+
+def evaluate(tables, reference=table1.REFERENCE, view="all", ranges=None):
+    """One dict per claim (the YAML claims, then Table I's 36 cells) in one view of
+    `solver.tables.groups.VIEWS`. `ranges` (a DataFrame of
+    `solver.tables.uncertainty.ranges`): a Table I cell whose paper value lies inside our
+    range over the changed numerics agrees too."""
     ref = table1.load_reference(reference)
     tabs = {k: read_table((tables or {}).get(k)) for k in ("runs", "steady", "table1")}
+    if (tables or {}).get("compression"):
+        tabs["runs"] = merged(tabs["runs"], tables["compression"])
+    tabs["runs"] = groups.view(tabs["runs"], view)
+    tabs["table1"] = _table1_of(tabs["table1"], view)
     rows = []
     try:
         checks = [claim_check(c) for c in ref["claims"]]     # every claim, before any is run
@@ -427,35 +449,66 @@ def evaluate(tables, reference=table1.REFERENCE):
     t = tabs["table1"]
     if t.empty or "paper_mean_y_dist" not in t.columns:
         t = table1.with_reference(table1.compute(tabs["runs"]), ref)
-    for r in t.itertuples():
+    rg = _table1_of(ranges, view) if ranges is not None else None
+    for i, r in enumerate(t.itertuples()):
         for q, lab in (("mean_y_dist", "mean(y_dist)"), ("pct_flipped", "% flipped")):
             ours = getattr(r, q)
             ours = None if (ours is None or not np.isfinite(ours)) else float(ours)
             verdict = getattr(r, f"agree_{q}") or "untested"
             if not isinstance(verdict, str) or verdict in ("", "nan"):
                 verdict = "untested"
+            rule = "table I tolerance"
+            if rg is not None and len(rg):
+                lo, hi = column(rg, f"{q}_lo")[i], column(rg, f"{q}_hi")[i]
+                ours = (ours, float(lo), float(hi))
+                rule += " or inside our range"
+                if verdict == "differ" and _in_range(getattr(r, f"paper_{q}"), lo, hi):
+                    verdict = "agree"
             rows.append(dict(id=f"table1_R3{r.R3:g}_T0{r.T0:g}_A{r.A:g}_{q}",
                              where="table I", text=f"{lab}, R3 = {r.R3:g}, T0 = {r.T0:g}, A = {r.A:g}°",
                              paper=getattr(r, f"paper_{q}"), ours=ours, verdict=verdict,
-                             rule="table I tolerance"))
+                             rule=rule))
     return rows
 
 
-def make(tables, out_md, reference=table1.REFERENCE):
-    """Write the paper-vs-ours report (markdown) and return its rows."""
-    rows = evaluate(tables, reference)
-    count = {v: sum(r["verdict"] == v for r in rows) for v in ("agree", "differ", "untested")}
-    lines = ["# Paper check: the paper's quantitative statements against our results", "",
-             f"{len(rows)} statements: {count['agree']} agree, {count['differ']} differ, "
-             f"{count['untested']} untested (no data for them in these tables).", "",
-             "Paper values and comparison rules: `config/paper_reference.yaml`; our values: "
-             "`solver/tables/paper_check.py` from runs.csv, steady.csv and table1.csv.", "",
-             "| id | where | statement | paper | ours | rule | verdict |",
-             "|---|---|---|---|---|---|---|"]
-    for r in rows:
+def _fmt_ours(v):
+    if isinstance(v, tuple):
+        return f"{_fmt(v[0])} [{_fmt(v[1])}, {_fmt(v[2])}]"
+    return _fmt(v)
+
+
+def make(tables, out_md, reference=table1.REFERENCE, ranges=None):
+    """Write the paper-vs-ours report (markdown), every statement in each view of
+    `solver.tables.groups.VIEWS` side by side, and return {view: rows}. With `ranges`
+    (`solver.tables.uncertainty.ranges`), a Table I cell whose paper value lies inside our
+    range agrees too, and the cell shows the range."""
+    by_view = {v: evaluate(tables, reference, v, ranges) for v in groups.VIEWS}
+    first = by_view["all"]
+    lines = ["# Paper check: the paper's quantitative statements against our results", ""]
+    for v, label in groups.VIEWS.items():
+        count = {k: sum(r["verdict"] == k for r in by_view[v]) for k in ("agree", "differ", "untested")}
+        lines.append(f"- {label}: {len(first)} statements, {count['agree']} agree, "
+                     f"{count['differ']} differ, {count['untested']} untested (no data for them "
+                     "in these tables).")
+    changed = [r["id"] for r, o in zip(first, by_view["paper"]) if r["verdict"] != o["verdict"]]
+    lines += ["", f"Verdicts that differ between the views ({len(changed)}): "
+              + (", ".join(changed) or "none") + ".", "",
+              "Paper-comparable: a sweep run whose membrane is compressed before t = 150 "
+              "(t_bend) counts as one the paper could not compute "
+              "(`solver.tables.groups.as_paper_could`).", "",
+              "Paper values and comparison rules: `config/paper_reference.yaml`; our values: "
+              "`solver/tables/paper_check.py` from runs.csv, steady.csv and table1.csv"
+              + (", with the ranges over the changed numerics of the uncertainty study "
+                 "(ours [lowest, highest])" if ranges is not None else "") + ".", "",
+              "| id | where | statement | paper | rule | " + " | ".join(
+                  f"ours ({lab}) | verdict ({lab})" for lab in groups.VIEWS.values()) + " |",
+              "|---|---|---|---|---|" + "---|---|" * len(groups.VIEWS)]
+    for i, r in enumerate(first):
         text = str(r["text"]).replace("|", "\\|")
+        cells = " | ".join(f"{_fmt_ours(by_view[v][i]['ours'])} | **{by_view[v][i]['verdict']}**"
+                           for v in groups.VIEWS)
         lines.append(f"| {r['id']} | {r['where']} | {text} | {_fmt(r['paper'])} | "
-                     f"{_fmt(r['ours'])} | {r['rule']} | **{r['verdict']}** |")
+                     f"{r['rule']} | {cells} |")
     with atomic_path(out_md) as tmp:
         tmp.write_text("\n".join(lines) + "\n")
-    return rows
+    return by_view

@@ -52,6 +52,7 @@ rule movie:
 rule paper_check:
     input:
         tables=TABLES.values(),
+        compression=COMPRESSION_CSV,
         reference=REFERENCE_INPUT,
         source=module_source("solver.tables.paper_check"),
     output:
@@ -61,7 +62,7 @@ rule paper_check:
     benchmark:
         f"{BENCH}/paper_check.tsv"
     params:
-        tables=TABLES,
+        tables={**TABLES, "compression": COMPRESSION_CSV},
     conda:
         "../envs/sail.yaml"
     script:
