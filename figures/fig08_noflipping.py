@@ -2,7 +2,9 @@
 
 Top left: y_dist (log axis) of every usable sweep run of runs.csv (t_reached >= 150) in
 descending order, coloured by group; each letter is joined to its representative's
-(rank, y_dist) by vertical and horizontal hash marks.
+(rank, y_dist) by vertical and horizontal hash marks. A circle marks a run the paper could
+not compute by the paper-comparable rule (`solver.tables.groups.as_paper_could`: its
+membrane is compressed before t = 150).
 
 Groups follow the rule of `solver.tables.groups` (flip class and y_dist for E, I, J; the
 (R3, A, T0) families of the paper's text for A-D, F-H). Each letter's representative is
@@ -64,11 +66,16 @@ def _ranking(ax, df, reps):
         m = groups == L
         if m.any():
             ax.plot(ranks[m], yd[m], ".", ms=3, color=GROUP_COLORS[L], label=L)
+    out = _groups.compressed_at(use) < _groups.T_MIN if len(use) else np.zeros(0, bool)
+    if out.any():
+        ax.plot(ranks[out], yd[out], "o", ms=4.5, mfc="none", mec="k", mew=0.5,
+                label="compressed\nbefore t = 150")
     ax.set_yscale("log")
     ax.set_xlabel("rank")
     ax.set_ylabel(r"$y_{\mathrm{dist}}$")
-    ax.set_title(f"{len(yd)} usable sweep runs ($t_{{reached}}\\geq${_groups.T_MIN:g})",
-                 fontsize=7)
+    ax.set_title(f"{len(yd)} usable sweep runs ($t_{{reached}}\\geq${_groups.T_MIN:g}); "
+                 f"circled: {int(out.sum())} the paper could not compute (paper-comparable "
+                 f"view: {len(yd) - int(out.sum())})", fontsize=7)
     if not len(yd):
         ax.text(0.5, 0.5, "runs.csv has no usable sweep runs", transform=ax.transAxes,
                 ha="center", fontsize=7, color="0.4")
