@@ -225,10 +225,11 @@ def get_movie_input(wildcards):
     return MOVIES[wildcards.movie]
 
 
-def numerics_args():
-    """CLI flags of the config's `numerics:` (the keys of fm.numerics_kwargs, in its order)."""
+def numerics_args(numerics=None):
+    """CLI flags of the config's `numerics:` or of another such section (the keys of
+    fm.numerics_kwargs, in its order)."""
     args = []
-    for k, v in fm.numerics_kwargs(config["numerics"]).items():
+    for k, v in fm.numerics_kwargs(numerics or config["numerics"]).items():
         flag = f"--{k.replace('_', '-')}"
         if isinstance(v, bool):        # a switch: numerics_kwargs passes only true ones
             args.append(flag)
@@ -237,12 +238,13 @@ def numerics_args():
     return args
 
 
-def steady_args(spec):
-    """Flags of one steady run besides -o; spec: a run dict or steady_run's wildcards."""
+def steady_args(spec, numerics=None):
+    """Flags of one steady run besides -o; spec: a run dict or steady_run's wildcards;
+    numerics: another `numerics:` section than the config's."""
     keys = ("R1",) + rs.STEADY_KEYS
     if not isinstance(spec, dict):
         spec = {k: getattr(spec, k) for k in keys}
-    args = [f"--{k} {rs.fmt(spec[k])}" for k in keys] + numerics_args()
+    args = [f"--{k} {rs.fmt(spec[k])}" for k in keys] + numerics_args(numerics)
     if config["steady"]["tf"] is not None:
         args.append(f"--tf {rs.fmt(config['steady']['tf'])}")
     bump = rs.steady_bump(spec["A"], config["steady"]["bump"])
@@ -251,25 +253,28 @@ def steady_args(spec):
     return " ".join(args)
 
 
-def tack_args(spec):
-    """Flags of one tack run besides --initial and -o; spec: a run dict or tack_run's wildcards."""
+def tack_args(spec, numerics=None):
+    """Flags of one tack run besides --initial and -o; spec: a run dict or tack_run's
+    wildcards; numerics: another `numerics:` section than the config's."""
     t = config["tack"]
     return " ".join([
         f"--R1 {rs.fmt(spec['R1'])}", f"--tack-time {rs.fmt(spec['tack_time'])}",
         f"--xi {rs.fmt(spec['xi'])}", f"--sigma {rs.fmt(spec['sigma'])}",
         f"--chord {rs.fmt(spec['chord'])}",
-        f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}"] + numerics_args())
+        f"--ti {rs.fmt(t['t_i'])}", f"--tf {rs.fmt(t['t_f'])}"] + numerics_args(numerics))
 
 
-def batch_commands(runs, kind="tack"):
+def batch_commands(runs, kind="tack", numerics=None):
     """params of a bundle rule: its runs as the arguments of `python -m solver batch`. A
     function of input and output, which Snakemake does not record: a bundle that gains or
-    loses runs does not rerun its finished ones (a run's path names all its parameters)."""
+    loses runs does not rerun its finished ones (a run's path names all its parameters).
+    numerics: another `numerics:` section than the config's."""
     def commands(wildcards, input, output):
         if kind == "steady":
-            flags = [steady_args(s) for s in runs]
+            flags = [steady_args(s, numerics) for s in runs]
         else:
-            flags = [f"--initial {shlex.quote(input.initial)} {tack_args(s)}" for s in runs]
+            flags = [f"--initial {shlex.quote(input.initial)} {tack_args(s, numerics)}"
+                     for s in runs]
         return " ".join(shlex.quote(f"{kind} {f} -o {shlex.quote(out)}")
                         for f, out in zip(flags, output))
     return commands

@@ -1,0 +1,137 @@
+# How certain each Table I cell is (target `uncertainty`, not in `all`): the sweep runs of the
+# mixed cells and every compressed or failed sweep run (solver.tables.uncertainty.plan, from
+# the build's runs.csv) rerun under each of solver.tables.uncertainty.SETTINGS, each setting in
+# its own run folder (its numerics tag) beside the build's. Build `all` (or `tables`) first:
+# the plan is read from runs.csv when the workflow is parsed.
+from solver.tables import uncertainty as unc
+from solver.tables.frame import read_table
+
+UNCERTAINTY_DIR = f"{RES}/tables/uncertainty"
+UNCERTAINTY_OUT = {
+    "csv": f"{UNCERTAINTY_DIR}/table1_ranges.csv",
+    "md": f"{UNCERTAINTY_DIR}/table1_ranges.md",
+    "sensitive": f"{UNCERTAINTY_DIR}/sensitive.csv",
+    "figure": f"{UNCERTAINTY_DIR}/sensitive.png",
+    "paper_check": f"{UNCERTAINTY_DIR}/paper_check_ranges.md",
+}
+
+
+def _uncertainty_setup():
+    """({setting: numerics}, the plan) or the reason there is none (a one-line message)."""
+    try:
+        numerics = unc.settings(config["numerics"])
+    except ValueError as exc:
+        return None, None, str(exc)
+    if not Path(TABLES["runs"]).exists():
+        return numerics, None, f"{TABLES['runs']} is missing: build it first (snakemake tables)"
+    return numerics, unc.plan(read_table(TABLES["runs"])), ""
+
+
+UNCERTAINTY_NUMERICS, UNCERTAINTY_PLAN, _UNCERTAINTY_WHY = _uncertainty_setup()
+#: {setting: (steady folder, tack folder, its runs)}
+UNCERTAINTY_RUNS = {}
+if UNCERTAINTY_PLAN is not None:
+    for _s, _num in UNCERTAINTY_NUMERICS.items():
+        _tag = rs.numerics_tag(_num, config["steady"], config["tack"])
+        UNCERTAINTY_RUNS[_s] = (f"{RES}/runs/{_tag}/steady", f"{RES}/runs/{_tag}/tack",
+                                unc.runs_of(UNCERTAINTY_PLAN, _s))
+
+
+def uncertainty_tack_paths(setting):
+    steady_dir, tack_dir, runs = UNCERTAINTY_RUNS[setting]
+    return [rs.tack_path(tack_dir, s) for s in runs]
+
+
+for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
+    _num = UNCERTAINTY_NUMERICS[_s]
+    _shapes = rs.unique([rs.initial_of(r, R1_STEADY) for r in _runs])
+    for _j, (_name, _part) in enumerate(rs.parts(_shapes, config["bundle"], "initial").items()
+                                        if _shapes else []):
+
+        rule:
+            name:
+                f"uncertainty_steady_{_s}_{_j}"
+            output:
+                [rs.steady_path(_steady_dir, s) for s in _part],
+            log:
+                f"{LOGS}/uncertainty/{_s}/steady/{_name}.log",
+            benchmark:
+                f"{BENCH}/uncertainty/{_s}/steady/{_name}.tsv"
+            params:
+                commands=batch_commands(_part, "steady", _num),
+            threads: config["threads"]
+            resources:
+                **run_resources("steady", len(_part)),
+            conda:
+                "../envs/sail.yaml"
+            shell:
+                solver_shell("batch {params.commands}")
+
+    for _j, (_name, _part) in enumerate(rs.bundles(_runs, config["bundle"], R1_STEADY).items()):
+
+        rule:
+            name:
+                f"uncertainty_tack_{_s}_{_j}"
+            input:
+                initial=rs.steady_path(_steady_dir, rs.initial_of(_part[0], R1_STEADY)),
+            output:
+                [rs.tack_path(_tack_dir, s) for s in _part],
+            log:
+                f"{LOGS}/uncertainty/{_s}/tack/{_name}.log",
+            benchmark:
+                f"{BENCH}/uncertainty/{_s}/tack/{_name}.tsv"
+            params:
+                commands=batch_commands(_part, "tack", _num),
+            threads: config["threads"]
+            resources:
+                **run_resources("tack", len(_part)),
+            conda:
+                "../envs/sail.yaml"
+            shell:
+                solver_shell("batch {params.commands}")
+
+    rule:
+        name:
+            f"uncertainty_runs_{_s}"
+        input:
+            uncertainty_tack_paths(_s),
+        output:
+            f"{UNCERTAINTY_DIR}/{_s}/runs.csv",
+        log:
+            f"{LOGS}/uncertainty/{_s}/runs.log",
+        threads: 2
+        params:
+            sets={p: "sweeps:uncertainty" for p in uncertainty_tack_paths(_s)},
+        conda:
+            "../envs/sail.yaml"
+        script:
+            "../scripts/runs_table.py"
+
+
+def get_uncertainty_input(wildcards):
+    if not UNCERTAINTY_RUNS:
+        raise WorkflowError(f"target uncertainty: {_UNCERTAINTY_WHY}")
+    return {"runs": TABLES["runs"], "compression": COMPRESSION_CSV, "reference": REFERENCE_INPUT,
+            "reruns": [f"{UNCERTAINTY_DIR}/{s}/runs.csv" for s in UNCERTAINTY_RUNS],
+            "source": module_source("solver.tables.uncertainty")}
+
+
+rule uncertainty_table:
+    input:
+        unpack(get_uncertainty_input),
+    output:
+        **UNCERTAINTY_OUT,
+    log:
+        f"{LOGS}/uncertainty/table.log",
+    params:
+        settings=list(UNCERTAINTY_RUNS),
+        tables={**TABLES, "compression": COMPRESSION_CSV},
+    conda:
+        "../envs/sail.yaml"
+    script:
+        "../scripts/uncertainty.py"
+
+
+rule uncertainty:
+    input:
+        UNCERTAINTY_OUT.values(),
