@@ -3,8 +3,12 @@
 # the build's runs.csv) rerun under each of solver.tables.uncertainty.SETTINGS, each setting in
 # its own run folder (its numerics tag) beside the build's. Build `all` (or `tables`) first:
 # the plan is read from runs.csv when the workflow is parsed.
-from solver.tables import uncertainty as unc
-from solver.tables.frame import read_table
+from workflow.lib import uncertainty as unc_runs
+
+localrules:
+    uncertainty_table,
+    uncertainty,
+
 
 UNCERTAINTY_DIR = f"{RES}/tables/uncertainty"
 UNCERTAINTY_OUT = {
@@ -16,30 +20,7 @@ UNCERTAINTY_OUT = {
 }
 
 
-def _uncertainty_setup():
-    """({setting: numerics}, the plan) or the reason there is none (a one-line message)."""
-    try:
-        numerics = unc.settings(config["numerics"])
-    except ValueError as exc:
-        return None, None, str(exc)
-    if not Path(TABLES["runs"]).exists():
-        return numerics, None, f"{TABLES['runs']} is missing: build it first (snakemake tables)"
-    return numerics, unc.plan(read_table(TABLES["runs"])), ""
-
-
-UNCERTAINTY_NUMERICS, UNCERTAINTY_PLAN, _UNCERTAINTY_WHY = _uncertainty_setup()
-#: {setting: (steady folder, tack folder, its runs)}
-UNCERTAINTY_RUNS = {}
-if UNCERTAINTY_PLAN is not None:
-    for _s, _num in UNCERTAINTY_NUMERICS.items():
-        _tag = rs.numerics_tag(_num, config["steady"], config["tack"])
-        UNCERTAINTY_RUNS[_s] = (f"{RES}/runs/{_tag}/steady", f"{RES}/runs/{_tag}/tack",
-                                unc.runs_of(UNCERTAINTY_PLAN, _s))
-
-
-def uncertainty_tack_paths(setting):
-    steady_dir, tack_dir, runs = UNCERTAINTY_RUNS[setting]
-    return [rs.tack_path(tack_dir, s) for s in runs]
+UNCERTAINTY_NUMERICS, UNCERTAINTY_RUNS, _UNCERTAINTY_WHY = unc_runs.setup(config, TABLES["runs"])
 
 
 for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
@@ -93,32 +74,27 @@ for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
     rule:
         name:
             f"uncertainty_runs_{_s}"
+        localrule: True
         input:
-            uncertainty_tack_paths(_s),
+            unc_runs.tack_paths(UNCERTAINTY_RUNS, _s),
         output:
             f"{UNCERTAINTY_DIR}/{_s}/runs.csv",
         log:
             f"{LOGS}/uncertainty/{_s}/runs.log",
         threads: 2
         params:
-            sets={p: "sweeps:uncertainty" for p in uncertainty_tack_paths(_s)},
+            sets={p: "sweeps:uncertainty" for p in unc_runs.tack_paths(UNCERTAINTY_RUNS, _s)},
         conda:
             "../envs/sail.yaml"
         script:
             "../scripts/runs_table.py"
 
 
-def get_uncertainty_input(wildcards):
-    if not UNCERTAINTY_RUNS:
-        raise WorkflowError(f"target uncertainty: {_UNCERTAINTY_WHY}")
-    return {"runs": TABLES["runs"], "compression": COMPRESSION_CSV, "reference": REFERENCE_INPUT,
-            "reruns": [f"{UNCERTAINTY_DIR}/{s}/runs.csv" for s in UNCERTAINTY_RUNS],
-            "source": module_source("solver.tables.uncertainty")}
-
-
 rule uncertainty_table:
     input:
-        unpack(get_uncertainty_input),
+        unpack(lambda wildcards: unc_runs.table_input(
+            UNCERTAINTY_RUNS, _UNCERTAINTY_WHY, TABLES, COMPRESSION_CSV, REFERENCE_INPUT,
+            module_source("solver.tables.uncertainty"), UNCERTAINTY_DIR)),
     output:
         **UNCERTAINTY_OUT,
     log:
