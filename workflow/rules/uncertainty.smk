@@ -25,28 +25,28 @@ UNCERTAINTY_NUMERICS, UNCERTAINTY_RUNS, _UNCERTAINTY_WHY = unc_runs.setup(config
 
 for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
     _num = UNCERTAINTY_NUMERICS[_s]
-    _shapes = rs.unique([rs.initial_of(r, R1_STEADY) for r in _runs])
-    for _j, (_name, _part) in enumerate(rs.parts(_shapes, config["bundle"], "initial").items()
-                                        if _shapes else []):
+    # one job per steady shape: a plan that gains shapes leaves the finished ones as they are
+    for _shape in rs.unique([rs.initial_of(r, R1_STEADY) for r in _runs]):
+        _name = rs.steady_name(_shape).removesuffix(".h5")
 
         rule:
             name:
-                f"uncertainty_steady_{_s}_{_j}"
+                f"uncertainty_steady_{_s}_{_name}"
             output:
-                [rs.steady_path(_steady_dir, s) for s in _part],
+                rs.steady_path(_steady_dir, _shape),
             log:
                 f"{LOGS}/uncertainty/{_s}/steady/{_name}.log",
             benchmark:
                 f"{BENCH}/uncertainty/{_s}/steady/{_name}.tsv"
             params:
-                commands=batch_commands(_part, "steady", _num),
+                args=steady_args(_shape, _num),
             threads: config["threads"]
             resources:
-                **run_resources("steady", len(_part)),
+                **run_resources("steady"),
             conda:
                 "../envs/sail.yaml"
             shell:
-                solver_shell("batch {params.commands}")
+                solver_shell("steady {params.args} -o {output}")
 
     for _j, (_name, _part) in enumerate(rs.bundles(_runs, config["bundle"], R1_STEADY).items()):
 
