@@ -74,9 +74,9 @@ def merged(runs, compression):
     add = [c for c in comp.columns if c.startswith("t_compressed_")]
     key = [k for k in TACK_KEYS if k in runs.columns and k in comp.columns]
     left = runs.drop(columns=[c for c in add if c in runs.columns])
-    r = left[key].apply(pd.to_numeric, errors="coerce").round(8)
+    r = left[key].apply(pd.to_numeric, errors="coerce").astype(float).round(8)
     c = comp[key + add].copy()
-    c[key] = c[key].apply(pd.to_numeric, errors="coerce").round(8)
+    c[key] = c[key].apply(pd.to_numeric, errors="coerce").astype(float).round(8)
     c = c.drop_duplicates(subset=key)
     m = r.merge(c, on=key, how="left")
     out = left.copy()
