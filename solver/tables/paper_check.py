@@ -486,7 +486,8 @@ def make(tables, out_md, reference=table1.REFERENCE, ranges=None):
     first = by_view["all"]
     lines = ["# Paper check: the paper's quantitative statements against our results", ""]
     for v, label in groups.VIEWS.items():
-        count = {k: sum(r["verdict"] == k for r in by_view[v]) for k in ("agree", "differ", "untested")}
+        count = {k: sum(r["verdict"] == k for r in by_view[v])
+                 for k in ("agree", "differ", "untested")}
         lines.append(f"- {label}: {len(first)} statements, {count['agree']} agree, "
                      f"{count['differ']} differ, {count['untested']} untested (no data for them "
                      "in these tables).")

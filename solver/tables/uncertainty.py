@@ -176,9 +176,10 @@ def sensitive(base, reruns):
             if not moved:
                 continue
             row = {k: float(sw.at[idx, k]) for k in keys}
-            row.update(view=name, build=ref[idx], y_dist=float(column(sw.loc[[idx]], "y_dist")[0]),
-                       t_reached=float(column(sw.loc[[idx]], "t_reached")[0]), path=sw.at[idx, "path"]
-                       if "path" in sw.columns else "")
+            one = sw.loc[[idx]]
+            row.update(view=name, build=ref[idx], y_dist=float(column(one, "y_dist")[0]),
+                       t_reached=float(column(one, "t_reached")[0]),
+                       path=sw.at[idx, "path"] if "path" in sw.columns else "")
             row.update({s: c[idx] for s, c in per.items()})
             row["reason"] = "; ".join(f"{s}: {ref[idx]} -> {c}" for s, c in moved.items())
             rows.append(row)
