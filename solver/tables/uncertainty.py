@@ -239,12 +239,13 @@ def render_md(rg, sens, reruns, ref):
 
 
 def figure(sens, base, reruns, out):
-    """One panel per sensitive run: y at the trailing edge against t in the build and in
+    """One panel per sensitive run: y at mid-chord, y(0, t), against t in the build and in
     every setting that reran it."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from ..diagnostics import y_mid
     from ..io import load
 
     runs = sens.drop_duplicates(subset=list(TACK_KEYS)) if len(sens) else sens
@@ -264,12 +265,12 @@ def figure(sens, base, reruns, out):
             if not hit or "path" not in df.columns:
                 continue
             res = load(str(df["path"].iloc[hit[0]]), series=("y",))
-            ax.plot(res.t, np.asarray(res.series["y"])[:, -1], lw=0.8 if s != "build" else 1.4,
-                    label=s, color="k" if s == "build" else None)
+            ax.plot(res.t, np.atleast_1d(y_mid(np.asarray(res.series["y"]))),
+                    lw=0.8 if s != "build" else 1.4, label=s, color="k" if s == "build" else None)
         ax.set_title(", ".join(f"{k}={float(r[k]):g}" for k in
                                ("R1", "R3", "T0", "A", "tack_time", "xi")), fontsize=7)
         ax.set_xlabel("t", fontsize=7)
-        ax.set_ylabel("y(1, t)", fontsize=7)
+        ax.set_ylabel("y(0, t)", fontsize=7)
         ax.tick_params(labelsize=6)
         ax.legend(fontsize=5)
     fig.tight_layout()
