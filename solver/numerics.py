@@ -316,9 +316,10 @@ def _preset_value(s, section, cls):
     return f"`{_text(values[s.name])}`" if applies(s, values) else "—"
 
 
-def hdf5_rows(cls=Numerics):
-    """The rows of docs/hdf5.md's table of numerics attributes (every setting)."""
-    rows = ["| attribute | type | meaning |", "|---|---|---|"]
+def hdf5_rows(cls=Numerics, first="attribute"):
+    """The rows of the tables of every setting: docs/hdf5.md's attributes, docs/interfaces.md's
+    runs-table columns (first: the first column's heading)."""
+    rows = [f"| {first} | type | meaning |", "|---|---|---|"]
     for s in settings(cls):
         kind = {bool: "bool", int: "int", float: "float", str: "str"}[s.kind]
         rows.append(f"| `{s.name}` | {kind} | {s.help} (default {_text(s.default)}) |")
@@ -337,7 +338,8 @@ def generated_blocks(root):
     """{file: generated lines} of the files that carry a block of the table."""
     return {root / "workflow" / "schemas" / "config.schema.yaml": schema_lines(),
             root / "config" / "README.md": readme_rows(_presets(root)),
-            root / "docs" / "hdf5.md": hdf5_rows()}
+            root / "docs" / "hdf5.md": hdf5_rows(),
+            root / "docs" / "interfaces.md": hdf5_rows(first="column")}
 
 
 def replace_block(text, lines, path):
