@@ -49,9 +49,10 @@ def write_steady(path, *flags):
     """A coarse steady run (R3 = 10, T0 = 1, A = 5 unless flags say otherwise) written to
     path by the command line; the path."""
     given = {f for f in flags if str(f).startswith("--")}
-    shape = [x for k, v in (("--R3", "10"), ("--T0", "1"), ("--A", "5"), ("--tf", "1"))
+    shape = [x for k, v in (("--R3", "10"), ("--T0", "1"), ("--A", "5"), ("--tf", "1"),
+                            ("--m", "13"), ("--dt", "0.05"))
              if k not in given for x in (k, v)]
-    rc, _, err = run_cli(["steady", *shape, *FAST, *flags, "-o", path])
+    rc, _, err = run_cli(["steady", *shape, "--fixed-step", "--quiet", *flags, "-o", path])
     assert rc == 0, err
     return path
 
