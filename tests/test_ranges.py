@@ -13,7 +13,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from solver import cli
-from solver.numerics import NUMERICS
+from solver.numerics import NUMERICS, SETTINGS
 from solver.ranges import PARAMETERS, Range
 from solver.numerics import SHEDDING, Numerics
 
@@ -90,18 +90,20 @@ def test_the_paper_preset_validates():
 def test_schema_numerics_bounds_are_the_table():
     props = SCHEMA["properties"]["numerics"]["properties"]
     assert props.pop("shedding")["enum"] == list(SHEDDING)
-    assert props.pop("fixed_step")["type"] == "boolean"
-    assert props.pop("wrinkling")["type"] == "boolean"
-    assert props.pop("bend_latch")["type"] == "boolean"
+    for name in SWITCHES:
+        assert props.pop(name)["type"] == "boolean"
     assert set(props) <= set(NUMERICS)
     for key, spec in props.items():
         bounds = {k: v for k, v in spec.items() if k not in ("description", "default")}
         assert bounds == NUMERICS[key].schema(), key
 
 
+#: The numerics switches (true / false settings of the table).
+SWITCHES = {s.name for s in SETTINGS if s.kind is bool}
+
+
 @pytest.mark.parametrize("key", sorted(SCHEMA["properties"]["numerics"]["properties"].keys()
-                                       - {"shedding", "fixed_step", "wrinkling",
-                                          "bend_latch"}))
+                                       - {"shedding"} - SWITCHES))
 def test_config_accepts_exactly_the_numerics_range(key):
     rng = NUMERICS[key]
     for v in _probes(rng):
