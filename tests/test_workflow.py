@@ -17,6 +17,7 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from solver.numerics import cli_args
 from workflow.lib import runspec as rs
 
 REPO = Path(__file__).resolve().parents[1]
@@ -729,11 +730,12 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
     for cmd, line in runs.values():
         assert line.startswith("Shell command: python3 -m solver ") and "THREADS" not in line
-        assert (f"--m {num['m']} --delta {num['delta']:g} --delta0 {num['delta0']:g} "
-                f"--save-dt {num['save_dt']:g} "
-                f"--shedding {num['shedding']} --rtol {num['rtol']:g} --atol {num['atol']:g} "
-                f"--dt-max {num['dt_max']:g} --dt-min {num['dt_min']:g}") in shlex.join(cmd)
-        assert "--fixed-step" not in cmd and "--dt" not in cmd
+        # every setting stated, the model included: the command is the whole run
+        assert " ".join(cli_args(num)) in shlex.join(cmd)
+        assert (f"--m {num['m']} --delta {num['delta']:g}" in shlex.join(cmd)
+                and f"--rtol {num['rtol']:g}" in shlex.join(cmd)
+                and f"--R2 {num['R2']:g}" in shlex.join(cmd) and "--bend-latch" in cmd)
+        assert "--fixed-step" not in cmd and "--no-fixed-step" in cmd and "--dt" not in cmd
     assert all(("--bump" in cmd) == (cmd[cmd.index("--A") + 1] == "0") for cmd in steady)
     assert sum("--bump" in cmd for cmd in steady) == 11
     for cmd in tack:
