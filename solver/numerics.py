@@ -11,6 +11,7 @@ HDF5 attributes (`numerics_attrs`). A new setting is one field here.
 The defaults are the model and resolution every preset runs (docs/model.md): R2 = 1e-4
 acting from the first compressed step (`bend_latch`); `R2 = 0` is the paper's membrane.
 """
+import functools
 import math
 import sys
 from dataclasses import asdict, dataclass, field, fields
@@ -203,8 +204,10 @@ class Numerics:
         return model_text(self.R2, self.bend_latch, self.wrinkling)
 
 
+@functools.lru_cache(maxsize=None)
 def settings(cls=Numerics):
-    """The `Setting` of every field of a `Numerics` class, in field order."""
+    """The `Setting` of every field of a `Numerics` class, in field order (built once per
+    class: the tables read it for every result file)."""
     return tuple(Setting(name=f.name, **f.metadata["setting"]) for f in fields(cls))
 
 

@@ -93,8 +93,9 @@ def path_parameters(path, kind, cls=Numerics):
 def mismatch(path, attrs, kind):
     """'NAME: the path says X, the file Y' for the first parameter where the path of a
     `kind` result and its attributes differ, or None."""
+    absent = implied()
     for key, said in path_parameters(path, kind).items():
-        have = attrs.get(key, implied().get(key))
+        have = attrs.get(key, absent.get(key))
         same = (have == said if isinstance(said, str)
                 else have is not None and not isinstance(have, str) and float(have) == said)
         if not same:
