@@ -18,7 +18,7 @@ absorption).
 """
 import numpy as np
 
-from .scheme import hermite, lagrange_weights
+from .scheme import lagrange_weights
 from .simulation import frame_row
 
 
@@ -30,11 +30,13 @@ class DenseOutput:
     def __init__(self, sim, breakpoints=()):
         self.sim = sim
         self.breakpoints = list(breakpoints)
-        self.steps = []     # (t, flow diagnostics, sheet diagnostics), oldest first
+        self.steps = []     # (t, `Simulation.flow_vector`, sheet diagnostics), oldest first
+        self._Za = np.empty(sim.m, dtype=np.complex128)
+        self._sa = np.empty(sim.m)
 
     def accepted(self):
         sim = self.sim
-        self.steps = self.steps[-2:] + [(sim.t, sim.flow_diagnostics(), sim.sheet_diagnostics())]
+        self.steps = self.steps[-2:] + [(sim.t, sim.flow_vector(), sim.sheet_diagnostics())]
 
     def frame_at(self, T):
         """The frame at T, in (t_n, t_{n+1}] of the last accepted step."""
@@ -45,32 +47,32 @@ class DenseOutput:
         t0 = self.steps[-2][0]
         if not t0 < T < t1:
             raise ValueError(f"t = {T} is not within the last step [{t0}, {t1}]")
-        Z = hermite(sim.Z2, sim.V2, sim.Z1, sim.V1, sim.h_prev, (T - t0) / (t1 - t0))
+        shape = sim.interpolated_shape((T - t0) / (t1 - t0), self._Za, self._sa)
         near = self.steps[-1] if T - t0 > t1 - T else self.steps[-2]
-        return frame_row(T, sim.shape_diagnostics(Z, sim.stretch(Z)), self.flow_at(T), near[2])
+        return frame_row(T, shape, sim.flow_diagnostics(self.flow_at(T)), near[2])
 
     def flow_at(self, T):
-        """The flow diagnostics at T: quadratic through the last three steps, linear through
-        the last two when there are two or a breakpoint lies in (t_{n-1}, t_n]."""
+        """The flow at T (a `Simulation.flow_vector`): quadratic through the last three
+        steps, linear through the last two when there are two or a breakpoint lies in
+        (t_{n-1}, t_n]."""
         pts = self.steps[-3:]
         if len(pts) == 3 and any(pts[0][0] < b <= pts[1][0] for b in self.breakpoints):
             pts = pts[1:]
         w = lagrange_weights([p[0] for p in pts], T)
-        return {k: sum(wi * p[1][k] for wi, p in zip(w, pts)) for k in pts[-1][1]}
+        v = w[0] * pts[0][1]
+        for wi, p in zip(w[1:], pts[1:]):
+            v += wi * p[1]
+        return v
 
     def get_state(self):
         """The steps as JSON values (a checkpoint's loop position)."""
-        return [[t, _json(flow), _json(sheet)] for t, flow, sheet in self.steps]
+        return [[t, flow.tolist(), _json(sheet)] for t, flow, sheet in self.steps]
 
     def set_state(self, state):
-        self.steps = [(t, _arrays(flow), sheet) for t, flow, sheet in state]
+        self.steps = [(t, np.array(flow), sheet) for t, flow, sheet in state]
 
 
 def _json(d):
     """A dict of floats, ints and float arrays as JSON values (floats round-trip exactly)."""
     return {k: v.tolist() if isinstance(v, np.ndarray) else v.item() if isinstance(
         v, np.generic) else v for k, v in d.items()}
-
-
-def _arrays(d):
-    return {k: np.array(v) if isinstance(v, list) else v for k, v in d.items()}

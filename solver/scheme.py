@@ -152,6 +152,7 @@ class BDF2:
         return weighted, NEWTON_FRACTION if weighted else numerics.newton_tol
 
 
+@jit
 def hermite(Z0, V0, Z1, V1, h, s):
     """Cubic Hermite interpolant of zeta at t0 + s h, 0 <= s <= 1, from zeta and d_t zeta at
     the accepted steps t0 (Z0, V0) and t0 + h (Z1, V1): exact for a cubic motion; with the

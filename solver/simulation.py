@@ -23,9 +23,10 @@ from ._jit import jit
 from .bound_sheet import free_sheet_velocities
 from .forces import forces
 from .geometry import CROSSED_REASON, crosses_itself, self_gap, turn_max
-from .membrane import (FreeSheet, History, bending_acts, compressed, evaluate, make_work, membrane_phys,
+from .membrane import (FreeSheet, History, bending_acts, compressed, evaluate, make_work, matvec,
+                       membrane_phys,
                        newton, operators, rest_history, tension_min)
-from .scheme import BDF2
+from .scheme import BDF2, hermite
 from .wake import (absorbed_elements, absorbed_history_offset, advect, blob_radii, coarsen,
                    nearest_beside, wake_velocity_at)
 
@@ -113,6 +114,26 @@ def runaway(sa, max_stretch):
         if not np.isfinite(v) or v > max_stretch:
             return True
     return False
+
+
+@jit
+def fold_values(Z, sa, T0, R3):
+    """(smallest tension, largest turning angle, its node, self-gap, its first panel) of the
+    membrane Z with stretch sa (`Simulation.fold`)."""
+    turn, j = turn_max(Z)
+    gap, i, _ = self_gap(Z)
+    return tension_min(sa, T0, R3), turn, j, gap, i
+
+
+@jit
+def interpolated_shape(Z0, V0, Z1, V1, h, s, D, T0, R3, Za, sa):
+    """The membrane at t0 + s h between two accepted steps (`scheme.hermite`), its stretch
+    |D zeta| (written to sa; Za scratch) and its `fold_values`: (zeta, fold values)."""
+    Z = hermite(Z0, V0, Z1, V1, h, s)
+    matvec(D, Z, Za)
+    for i in range(Z.size):
+        sa[i] = abs(Za[i])
+    return Z, fold_values(Z, sa, T0, R3)
 
 
 class Simulation:
@@ -553,32 +574,48 @@ class Simulation:
         the first of the two panels."""
         if Z is None:
             Z, sa = self.Z1, self.acc_sa
-        tmin = tension_min(sa, self.T0, self.R3)
-        turn, j = turn_max(Z)
-        gap, i, _ = self_gap(Z)
+        return self._fold_dict(fold_values(Z, sa, self.T0, self.R3))
+
+    def _fold_dict(self, values):
+        tmin, turn, j, gap, i = values
         return dict(tension_min=float(tmin), turn_max=float(turn), turn_alpha=float(self.alpha[j]),
                     self_gap=float(gap),
                     self_gap_alpha=float(0.5 * (self.alpha[i] + self.alpha[i + 1])) if i >= 0
                     else np.nan)
 
-    def shape_diagnostics(self, Z, sa):
-        """The part of a frame that the membrane's shape Z (stretch sa) alone fixes: its
-        nodes, the trailing edge's angle and chord, and `fold`."""
+    def shape_diagnostics(self, Z, sa=None, fold=None):
+        """The part of a frame that the membrane's shape Z (stretch sa, or its `fold_values`)
+        alone fixes: its nodes, the trailing edge's angle and chord, and `fold`."""
         zte = Z[-1]
+        if fold is None:
+            fold = fold_values(Z, sa, self.T0, self.R3)
         return dict(x=Z.real.copy(), y=Z.imag.copy(), theta=float(np.angle(zte + 1.0)),
-                    chord=float(abs(zte + 1.0)), **self.fold(Z, sa))
+                    chord=float(abs(zte + 1.0)), **self._fold_dict(fold))
 
-    def stretch(self, Z):
-        """|d_alpha zeta| at the nodes of a membrane shape Z."""
-        return np.abs(self.ops.D @ Z)
+    def interpolated_shape(self, s, Za, sa):
+        """`shape_diagnostics` of the membrane at the fraction s of the last accepted step,
+        between (Z2, V2) and (Z1, V1) (`interpolated_shape`; Za and sa: scratch of m)."""
+        Z, fold = interpolated_shape(self.Z2, self.V2, self.Z1, self.V1, self.h_prev, s,
+                                     self.ops.D, self.T0, self.R3, Za, sa)
+        return self.shape_diagnostics(Z, fold=fold)
 
-    def flow_diagnostics(self):
-        """The part of a frame that the flow of the accepted solve fixes: pressure jump,
-        bound vorticity, forces and bound circulation."""
-        sa, shat, nhat, p, ps = self.acc_sa, self.acc_shat, self.acc_nhat, self.acc_p, self.acc_ps
+    def flow_vector(self):
+        """The flow of the accepted solve as one vector: [p] and gamma at the nodes, then
+        `FLOW_SCALARS` (what dense output interpolates)."""
+        sa, shat, nhat, ps = self.acc_sa, self.acc_shat, self.acc_nhat, self.acc_ps
         F, F0 = forces(ps, nhat, shat, sa, self.ops.wcheb, self.q)
-        return dict(p=p.copy(), gamma=self.q.copy(), lift=F.imag, drag=F.real,
-                    lift_noLES=F0.imag, drag_noLES=F0.real, gamma_bound=self.gamma_bound)
+        return np.concatenate((self.acc_p, self.q, (F.imag, F.real, F0.imag, F0.real,
+                                                    self.gamma_bound)))
+
+    def flow_diagnostics(self, v=None):
+        """The part of a frame that the flow of the accepted solve (or a `flow_vector` v)
+        fixes: pressure jump, bound vorticity, forces and bound circulation."""
+        if v is None:
+            v = self.flow_vector()
+        m = self.m
+        out = dict(p=v[:m].copy(), gamma=v[m:2 * m].copy())
+        out.update(zip(FLOW_SCALARS, v[2 * m:].tolist()))
+        return out
 
     def sheet_diagnostics(self):
         """The part of a frame that counts or picks free-sheet elements: their number, the
@@ -605,6 +642,9 @@ class Simulation:
         g = self._grid
         return None if g is None else (g[0], g[1], g[2].size - 1)
 
+
+#: The scalars of a `Simulation.flow_vector`, after [p] and gamma at the nodes.
+FLOW_SCALARS = ("lift", "drag", "lift_noLES", "drag_noLES", "gamma_bound")
 
 #: The series of a saved row, in their order (`frame_row`).
 FRAME_KEYS = ("t", "x", "y", "p", "gamma", "lift", "drag", "lift_noLES", "drag_noLES", "theta",
