@@ -13,9 +13,10 @@ results_dir: results
 numerics:
   m: 49          # Chebyshev-Lobatto nodes (docs/convergence.md)
   fixed_step: false  # error-controlled steps (docs/convergence.md); true: constant steps dt
-  rtol: 3.0e-4   # local-error tolerance of the adaptive step, relative (docs/convergence.md) ...
-  atol: 3.0e-5   # ... and absolute (half-chords)
-  dt_max: 0.1    # largest adaptive step
+  rtol: 2.0e-4   # local-error tolerance of the adaptive step, relative (docs/convergence.md) ...
+  atol: 2.0e-5   # ... and absolute (half-chords)
+  dt_max: 0.3    # largest adaptive step
+  dense: true    # saved frames interpolated between steps: steps set by accuracy, not by save_dt
   dt_min: 1.0e-6 # a run whose error control needs a smaller step ends failed
   delta: 0.2     # blob radius of the free sheet
   delta0: 0.001  # blob radius floor of a shed element (segment shedding; docs/convergence.md)

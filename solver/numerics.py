@@ -121,8 +121,8 @@ class Numerics:
                             range=Range(0, 0.1), tag="delta0", sep="=", tag_at=10,
                             when=("shedding", "segment"))
     save_dt: float = setting(0.1, "interval between saved frames; fixed steps: a multiple of dt; "
-                                  "adaptive steps land on every save time (unless dense), so it "
-                                  "is also the largest step taken", range=POSITIVE, tag="save",
+                                  "adaptive steps with dense off land on every save time, so it "
+                                  "is also their largest step", range=POSITIVE, tag="save",
                              tag_at=7)
     newton_tol: float = setting(1e-10, "relative step tolerance of the Newton solve of fixed "
                                        "steps", range=POSITIVE, public=False)
@@ -145,15 +145,15 @@ class Numerics:
                             choices=SHEDDING, tag="shed", omit="point", tag_at=9)
     fixed_step: bool = setting(False, "constant time steps dt instead of error-controlled "
                                       "steps (docs/convergence.md)")
-    rtol: float = setting(3e-4, "relative local-error tolerance of the adaptive time step "
+    rtol: float = setting(2e-4, "relative local-error tolerance of the adaptive time step "
                                 "(docs/convergence.md)", range=Range(0, 1, lo_open=True),
                           mode="adaptive", tag="rtol", tag_at=2)
-    atol: float = setting(3e-5, "absolute local-error tolerance of the adaptive time step, in "
+    atol: float = setting(2e-5, "absolute local-error tolerance of the adaptive time step, in "
                                 "half-chords", range=Range(0, 1, lo_open=True), mode="adaptive",
                           tag="atol", tag_at=3)
-    dt_max: float = setting(0.1, "largest adaptive time step", range=Range(0, 1, lo_open=True),
+    dt_max: float = setting(0.3, "largest adaptive time step", range=Range(0, 1, lo_open=True),
                             mode="adaptive", tag="dtmax", tag_at=4)
-    dense: bool = setting(False, "adaptive steps do not land on the save times: each saved "
+    dense: bool = setting(True, "adaptive steps do not land on the save times: each saved "
                                  "frame is interpolated between the two accepted steps around "
                                  "it (docs/method.md), so that dt_max, not save_dt, is the "
                                  "largest step; the step is also kept below the time in which "

@@ -85,8 +85,10 @@ def path_parameters(path, kind, cls=Numerics):
                     if item.startswith(s.tag) and item[len(s.tag):] in s.choices:
                         out[s.name] = item[len(s.tag):]
         out["fixed_step"] = 1 if "dt" in out else 0      # adaptive tags have rtol ... dtmin
+        of = {s.name: s for s in settings(cls)}
         for key, value in implied(cls).items():
-            out.setdefault(key, value)
+            if applies(of[key], out):       # a fixed-step tag says nothing of `dense`
+                out.setdefault(key, value)
     return out
 
 

@@ -85,7 +85,8 @@ def test_step_grows_in_calm_flow_and_shrinks_in_the_tack(adaptive_tack):
     calm = (t > 2.0) & (t <= 5.0)             # at rest in the steady shape before the tack
     tack = (t > 5.0) & (t <= 15.0)
     assert a["h_max"] <= Numerics().dt_max * (1 + 1e-12)
-    assert np.min(S["h_min"][calm]) > 3 * np.min(S["h_min"][tack])
+    # NaN: a frame interpolated in the same step as the frame before it
+    assert np.nanmin(S["h_min"][calm]) > 3 * np.nanmin(S["h_min"][tack])
     assert a["h_min"] == np.nanmin(S["h_min"])
 
 

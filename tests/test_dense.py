@@ -10,7 +10,7 @@ import pytest
 from solver import checkpoint as ckpt
 from solver.api import simulate_steady, simulate_tack
 from solver.kinematics import Tack
-from solver.numerics import Numerics
+from solver.numerics import Numerics, fmt
 from solver.runner import run, stack
 from solver.runname import numerics_tag
 from solver.scheme import hermite, lagrange_weights
@@ -59,10 +59,12 @@ def test_lagrange_weights_reproduce_a_quadratic():
 
 def test_the_run_folder_names_dense_only_when_on():
     steady, tack = dict(tf=None, bump=0.001), dict(t_i=5.0, t_f=500.0)
-    off = numerics_tag({}, steady, tack)
-    on = numerics_tag({"dense": True}, steady, tack)
+    on = numerics_tag({}, steady, tack)                  # the default
+    off = numerics_tag({"dense": False}, steady, tack)
     assert "dense" not in off
-    assert on == off.replace("_dtmax0.1_", "_dtmax0.1_dense_")
+    dtmax = f"_dtmax{fmt(Numerics().dt_max)}_"
+    assert on == off.replace(dtmax, dtmax + "dense_")
+    assert "dense" not in numerics_tag({"fixed_step": True}, steady, tack)
 
 
 @pytest.fixture(scope="module")
@@ -165,9 +167,10 @@ def test_dense_resume_from_a_checkpoint_is_bitwise(steady, tmp_path):
 
     def stop_after(*args, **kw):
         real(*args, **kw)
-        saved.append((args[3], args[1].t))
-        if len(saved) == 37:
-            raise KeyboardInterrupt
+        t = args[1].t
+        saved.append((args[3], t))
+        if len(saved) >= 30 and abs(t / num.save_dt - round(t / num.save_dt)) > 1e-6:
+            raise KeyboardInterrupt     # the first checkpoint between save times after 30
     ckpt.save = stop_after
     try:
         with pytest.raises(KeyboardInterrupt):

@@ -43,7 +43,7 @@ def test_the_workflow_paths_say_what_the_files_say(runs):
         "R1": 1.0, "R3": 10.0, "T0": 1.0, "A": 5.0, "tack_time": 1.0, "xi": 0.2, "sigma": 0.0,
         "chord": 2.0, "m": 13.0, "dt": 0.05, "delta": 0.2, "save_dt": 0.5, "t_i": 0.5,
         "t_f": 2.0, "shedding": "segment", "delta0": 0.001, "fixed_step": 1, "absorb": 0.0,
-        "R2": 1e-4, "wrinkling": 0, "bend_latch": 1, "dense": False}
+        "R2": 1e-4, "wrinkling": 0, "bend_latch": 1}    # a fixed-step tag: no `dense`
     assert path_parameters(steady, "steady")["t_f"] == 1.0
     assert path_parameters("elsewhere/tack.h5", "tack") == {}
 
