@@ -20,8 +20,8 @@ and prints the changes, so that the sentences around them can be read again.
 
 Regenerate after a fresh build (paper preset, then the default flip map, in RESULTS):
 
-    python3 benchmarks/sample_speed.py --modes bending --write --json benchmarks/saved/sample_speed.json
-    python3 benchmarks/work_precision.py --cases c --methods adaptive --rtols 3e-4 --R2 1e-4 \
+    python3 benchmarks/sample_speed.py --write --json benchmarks/saved/sample_speed.json
+    python3 benchmarks/work_precision.py --cases c --methods adaptive --rtols 2e-4 --R2 1e-4 \
         --bend-latch --json benchmarks/saved/work_precision.json --plot /tmp/wp.png
     python3 benchmarks/headline.py RESULTS --sync-quotes
 """
@@ -52,10 +52,13 @@ def preset_numerics():
 
 
 def same_model(num, ref):
-    """Whether a benchmark's numerics (a dict) are the preset's in R2, bend_latch and rtol."""
+    """Whether a benchmark's numerics (a dict) are the preset's in R2, bend_latch and rtol, and
+    in dense and fixed_step where the benchmark states them."""
     return (math.isclose(float(num["R2"]), float(ref["R2"]))
             and bool(num["bend_latch"]) == bool(ref["bend_latch"])
-            and math.isclose(float(num["rtol"]), float(ref["rtol"])))
+            and math.isclose(float(num["rtol"]), float(ref["rtol"]))
+            and all(bool(num[k]) == bool(ref.get(k, False)) for k in ("dense", "fixed_step")
+                    if k in num))
 
 
 def spread(values):

@@ -2,14 +2,13 @@
 
 Sample: the 18 (R3, T0, A) cells of Table I at R1 = 1, tack_time = 10, xi = 0, and the 6 runs
 R1 = 100, tack_time = 80, xi = 0.2, T0 = 0.1, A in {5, 10, 20}, R3 in {10, 100}. Every tack runs
-to t_f = 500 on one core, from the same steady shape, once with the default numerics and once
-with fixed steps (dt = 0.01, point shedding), and optionally (`--modes bending`) adaptive with
-the presets' bending rigidity R2 = 1e-4, latched (from the first compressed step on), from a
-steady shape with the same settings (with --rtols, once per tolerance). Prints one row per
-run, then the median and mean wall time of each mode; with --write, puts the table into
-docs/performance.md.
+to t_f = 500 on one core, from the same steady shape, with the default numerics (`adaptive`;
+with --rtols, once per tolerance), with dense output off (`landing`: the steps land on every
+save time, dt_max = save_dt) and with fixed steps (`fixed`: dt = 0.01, point shedding). Prints
+one row per run, then the median and mean wall time of each mode; with --write, puts the
+table into docs/performance.md.
 
-    python benchmarks/sample_speed.py [--tf 500] [--modes adaptive fixed bending]
+    python benchmarks/sample_speed.py [--tf 500] [--modes adaptive landing fixed]
         [--rtols 3e-5 1e-4] [--write] [--json FILE]
 """
 import argparse
@@ -29,8 +28,8 @@ from solver.diagnostics import summarize  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
 
 MODES = {"adaptive (default)": Numerics(),
-         "fixed dt = 0.01, point": Numerics(fixed_step=True, dt=0.01, shedding="point"),
-         "bending R2 = 1e-4 latched (adaptive)": Numerics(R2=1e-4, bend_latch=True)}
+         "landing (dense off)": Numerics(dense=False, dt_max=Numerics().save_dt),
+         "fixed dt = 0.01, point": Numerics(fixed_step=True, dt=0.01, shedding="point")}
 
 
 def sample():
@@ -44,22 +43,21 @@ def sample():
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tf", type=float, default=500.0, help="final time of each tack (default 500)")
-    ap.add_argument("--modes", nargs="+", choices=("adaptive", "fixed", "bending"),
-                    default=["adaptive", "fixed"],
-                    help="which modes to run (default: adaptive fixed)")
+    ap.add_argument("--modes", nargs="+", choices=("adaptive", "landing", "fixed"),
+                    default=["adaptive", "landing", "fixed"],
+                    help="which modes to run (default: all three)")
     ap.add_argument("--rtols", nargs="+", type=float,
-                    help="the bending mode once per local error tolerance rtol (atol = rtol / 10; "
+                    help="the adaptive mode once per local error tolerance rtol (atol = rtol / 10; "
                          "default: the default rtol only)")
     ap.add_argument("--write", action="store_true", help="write the table into docs/performance.md")
     ap.add_argument("--json", help="also write every mode's numerics and wall times to this JSON "
                                    "file (benchmarks/headline.py reads the default's from it)")
     args = ap.parse_args()
     modes = {m: num for m, num in MODES.items() if m.split()[0] in args.modes}
-    if args.rtols and "bending" in args.modes:
-        del modes["bending R2 = 1e-4 latched (adaptive)"]
-        for r in args.rtols:
-            modes[f"bending R2 = 1e-4 latched, rtol = {r:g}"] = Numerics(
-                R2=1e-4, bend_latch=True, rtol=r, atol=0.1 * r)
+    if args.rtols and "adaptive" in args.modes:
+        del modes["adaptive (default)"]
+        modes = {**{f"adaptive, rtol = {r:g}": Numerics(rtol=r, atol=0.1 * r)
+                    for r in args.rtols}, **modes}
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     lines = [f"machine: {machine()}; t_f = {args.tf:g}", "",
              "| R1 | R3 | T0 | A | tack_time | xi | " + " | ".join(
@@ -94,7 +92,8 @@ def main():
     print("\n".join(lines[-len(walls):]))
     if args.json:
         Path(args.json).write_text(json.dumps(dict(machine=machine(), tf=args.tf, modes=[
-            dict(name=mode, numerics=dict(R2=num.R2, bend_latch=num.bend_latch, rtol=num.rtol),
+            dict(name=mode, numerics=dict(R2=num.R2, bend_latch=num.bend_latch, rtol=num.rtol,
+                                          dense=num.dense, fixed_step=num.fixed_step),
                  walls=walls[mode]) for mode, num in modes.items()]), indent=1))
     if args.write:
         write_block(Path(__file__).resolve().parents[1] / "docs" / "performance.md",

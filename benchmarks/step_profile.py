@@ -1,6 +1,6 @@
 """Where an adaptive tack's time goes, per part of a step, for a calm, a marginal and a heavy run.
 
-    python benchmarks/step_profile.py [--tf 500] [--runs calm marginal heavy] [--write-docs]
+    python benchmarks/step_profile.py [--tf 500] [--runs calm marginal heavy] [--no-dense] [--write-docs]
 
 Each run is a tack at the default numerics from its steady shape, computed three times after
 a short warm-up run has loaded (or compiled) every numba kernel:
@@ -66,7 +66,7 @@ UPKEEP = [("wake.py", "coarsen"), ("wake.py", "absorbed_elements"), ("wake.py", 
           ("wake.py", "absorbed_history_offset")]
 LOCAL_ERROR = [("scheme.py", "local_error")]
 TE_KINEMATICS = [("simulation.py", "set_grid"), ("kinematics.py", "te_position", ("_te",))]
-FRAMES = [("runner.py", "save_frame")]
+FRAMES = [("runner.py", "save_frame"), ("dense.py", "frame_at"), ("dense.py", "accepted")]
 STEP = [("stepsize.py", "step")]
 TACK = [("api.py", "simulate_tack")]
 WRITE = [("io.py", "write_result")]
@@ -82,7 +82,7 @@ PARTS = (("quasi-Newton solve (`membrane.newton`)", True),
          ("free-sheet upkeep (advection, coarsening, blob radii, absorption kernels)", True),
          ("local error (`scheme.BDF2.local_error`)", False),
          ("trailing-edge kinematics (`set_grid`, `te_position`)", False),
-         ("saving frames (`save_frame`, `Simulation.frame`)", False),
+         ("saving frames (`save_frame`, `Simulation.frame`; dense output's `frame_at`, `accepted`)", False),
          ("Python glue (rest of `Stepper.step`, `attempt`, `commit`)", False),
          ("run set-up, loop and result assembly (rest of `simulate_tack`)", False),
          ("I/O (`solver.io.write_result`)", False))
@@ -193,13 +193,14 @@ def _capture_time(stats):
                if k[2] == "__call__" and k[0].endswith("step_profile.py"))
 
 
-def profile_run(params, tf, steady=None):
-    """Measure one tack (the three passes of the module docstring); returns a dict with the
-    run's attrs, flip class, walls, cProfile times and unit costs."""
+def profile_run(params, tf, steady=None, numerics=None):
+    """Measure one tack (the three passes of the module docstring) at `numerics` (default:
+    the default); returns a dict with the run's attrs, flip class, walls, cProfile times and
+    unit costs."""
     if steady is None:
         steady = steady_of(params)
     kw = dict(R1=params["R1"], tack_time=params["tack_time"], xi=params["xi"], tf=tf,
-              numerics=Numerics(), progress=False)
+              numerics=numerics or Numerics(), progress=False)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "tack.h5"
         t0 = time.perf_counter()
@@ -277,12 +278,14 @@ def _describe(name, run):
             f"{1e6 * run['t_call']:.0f} us")
 
 
-def table(runs, tf):
+def table(runs, tf, landing=False):
     """Markdown: the header lines, one table with two columns per run, one line per run."""
     names = list(runs)
     head = " | ".join(f"{n}: cProfile share, us/step | {n}: scaled share, us/step" for n in names)
-    lines = [f"`python benchmarks/step_profile.py --tf {tf:g} --runs {' '.join(names)}` "
-             f"on {machine()} (default numerics, t_f = {tf:g}):", "",
+    flag, mode = ((" --no-dense", "default numerics with dense output off, dt_max = save_dt")
+                  if landing else ("", "default numerics"))
+    lines = [f"`python benchmarks/step_profile.py --tf {tf:g} --runs {' '.join(names)}{flag}` "
+             f"on {machine()} ({mode}, t_f = {tf:g}):", "",
              f"| part | {head} |", "|---|" + "---|---|" * len(names)]
     rows = {n: parts(r) for n, r in runs.items()}
     for i, (label, _) in enumerate(PARTS):
@@ -314,9 +317,9 @@ def steady_of(params):
     return simulate_steady(params["R3"], params["T0"], params["A"], progress=False)
 
 
-def warm_up(params, steady):
+def warm_up(params, steady, numerics):
     """Load or compile every kernel a tack and the unit-cost loops use (not measured)."""
-    profile_run(params, 1.0, steady)
+    profile_run(params, 1.0, steady, numerics)
 
 
 def main():
@@ -326,6 +329,8 @@ def main():
                     help="which runs to profile (default all three: " + ", ".join(
                         f"{n}: " + " ".join(f"{k}={v:g}" for k, v in p.items())
                         for n, p in RUNS.items()) + ")")
+    ap.add_argument("--no-dense", action="store_true",
+                    help="dense output off: the steps land on every save time, dt_max = save_dt")
     ap.add_argument("--write-docs", action="store_true",
                     help="write the table into docs/performance.md (block BLOCK)")
     ap.add_argument("--block", default="step_profile",
@@ -334,14 +339,16 @@ def main():
     args = ap.parse_args()
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     print(f"# machine: {machine()}", flush=True)
+    num = Numerics(dense=False, dt_max=Numerics().save_dt) if args.no_dense else Numerics()
     first = RUNS[args.runs[0]]
     steady = steady_of(first)
-    warm_up(first, steady)
+    warm_up(first, steady, num)
     runs = {}
     for name in args.runs:
-        runs[name] = profile_run(RUNS[name], args.tf, steady if RUNS[name] is first else None)
+        runs[name] = profile_run(RUNS[name], args.tf, steady if RUNS[name] is first else None,
+                                 num)
         print(_describe(name, runs[name]), flush=True)
-    text = table(runs, args.tf)
+    text = table(runs, args.tf, args.no_dense)
     print(text)
     if args.write_docs:
         write_block(ROOT / "docs" / "performance.md", args.block, text)

@@ -1,8 +1,9 @@
 """Work-precision study of the time integration: error against wall time on one core.
 
-Methods: fixed-step point shedding, fixed-step segment shedding (dt = 0.02, 0.01, 0.005) and
-adaptive steps (segment shedding) at several tolerances rtol (atol = rtol / 10), the default
-among them. Cases:
+Methods: fixed-step point shedding, fixed-step segment shedding (dt = 0.02, 0.01, 0.005),
+adaptive steps (segment shedding, dense output) at several tolerances rtol (atol = rtol / 10),
+the default among them, and "landing": adaptive steps without dense output (steps land on every
+save time, dt_max = save_dt) at the same tolerances. Cases:
 
   (a) Wagner: impulsive start of a flat plate at A = 2 deg; error = max over t = 2, 5, 10, 20
       of |L / (2 pi sin A) / Phi(t) - 1| (exact Phi(t) from Theodorsen's function);
@@ -23,7 +24,7 @@ shape (computed once at the default numerics, with the bending rigidity --R2). W
 docs/work_precision.png and prints markdown tables (docs/convergence.md).
 
     python benchmarks/work_precision.py [--cases abcde] [--quick] [--R2 1e-4] [--bend-latch]
-        [--methods adaptive] [--rtols 1e-3 3e-4 1e-4] [--json FILE]
+        [--methods adaptive landing] [--rtols 1e-3 3e-4 1e-4] [--json FILE]
 """
 import argparse
 import json
@@ -54,7 +55,7 @@ TITLES = {"a": "(a) Wagner", "b": "(b) non-flipping tack", "c": "(c) marginal sn
 DT_REF = {"b": 0.0025, "c": 0.00125, "d": 0.0025, "e": 0.0025}
 
 
-KINDS = ("fixed point", "fixed segment", "adaptive")
+KINDS = ("fixed point", "fixed segment", "adaptive", "landing")
 
 
 def fixed(dt, shedding, **kw):
@@ -72,6 +73,9 @@ def methods(quick, R2=0.0, kinds=KINDS, rtols=None, latch=False):
     out = [("fixed point", f"dt={dt:g}", fixed(dt, "point", **model)) for dt in dts]
     out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment", **model)) for dt in dts]
     out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r, **model)) for r in rtols]
+    save_dt = Numerics().save_dt
+    out += [("landing", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r, dense=False, dt_max=save_dt,
+                                                **model)) for r in rtols]
     return [row for row in out if row[0] in kinds]
 
 
@@ -121,9 +125,10 @@ def main():
     ap.add_argument("--R2", type=float, default=0.0,
                     help="bending rigidity of every run and steady shape (default 0, the paper's "
                          "membrane; the presets use 1e-4)")
-    ap.add_argument("--methods", nargs="+", choices=("point", "segment", "adaptive"),
-                    default=["point", "segment", "adaptive"],
-                    help="which methods to run (default all: fixed point, fixed segment, adaptive)")
+    ap.add_argument("--methods", nargs="+", choices=("point", "segment", "adaptive", "landing"),
+                    default=["point", "segment", "adaptive", "landing"],
+                    help="which methods to run (default all: fixed point, fixed segment, adaptive "
+                         "with dense output, adaptive landing on every save time)")
     ap.add_argument("--rtols", nargs="+", type=float,
                     help="tolerances of the adaptive runs (default 1e-3 1e-4 3e-5 1e-5 3e-6 1e-6)")
     ap.add_argument("--bend-latch", action="store_true",
@@ -143,7 +148,7 @@ def main():
         if case == "a":
             for kind, label, num in study:
                 q = wagner(num)
-                q["rtol"] = num.rtol if kind == "adaptive" else None
+                q["rtol"] = None if kind.startswith("fixed") else num.rtol
                 rows.append((kind, label, q["wall"], q["err"], q))
         else:
             p = TACKS[case]
@@ -159,7 +164,7 @@ def main():
                   flush=True)
             for kind, label, num in study:
                 q = tack(case, num, steady)
-                q["rtol"] = num.rtol if kind == "adaptive" else None
+                q["rtol"] = None if kind.startswith("fixed") else num.rtol
                 rows.append((kind, label, q["wall"], error(case, q, ref), q))
         print("| method | setting | wall s | steps | error | status |")
         print("|---|---|---|---|---|---|")
@@ -186,7 +191,8 @@ def plot(results, path):
 
     cases = sorted(c for c in results if c != "e")
     fig, axes = plt.subplots(1, len(cases), figsize=(3.6 * len(cases), 3.4), squeeze=False)
-    style = {"fixed point": "o-", "fixed segment": "s-", "adaptive": "^-"}
+    style = {"fixed point": "o-", "fixed segment": "s-", "adaptive": "^-",
+             "landing": "v--"}
     for ax, case in zip(axes[0], cases):
         for kind, mk in style.items():
             pts = [(w, max(e, 1e-8)) for k, _, w, e, _ in results[case] if k == kind]

@@ -189,6 +189,10 @@ def test_numbers_md_is_written_by_headline():
     ref = dict(R2=1e-4, bend_latch=True, rtol=3e-4)
     assert mod.same_model(dict(R2=1e-4, bend_latch=True, rtol=3e-4), ref)
     assert not mod.same_model(dict(R2=1e-4, bend_latch=False, rtol=3e-4), ref)
+    dense = dict(ref, dense=True)       # a benchmark that states dense must match it
+    assert mod.same_model(dict(ref, dense=True, fixed_step=False), dense)
+    assert not mod.same_model(dict(ref, dense=False), dense)
+    assert mod.same_model(ref, dense)   # one that does not state it (older files)
 
 
 def test_interfaces_cli_usage_is_true():
