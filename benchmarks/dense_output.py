@@ -1,5 +1,5 @@
-"""Dense output (`Numerics.dense`): its interpolation error, and steps, wall time and accuracy
-against the default, which lands on every save time.
+"""Dense output (`Numerics.dense`, the default): its interpolation error, and steps, wall time
+and accuracy against landing on every save time (dense off, dt_max = save_dt).
 
     python benchmarks/dense_output.py [--parts interpolation calm sample] [--tf 500]
         [--dt-max 0.1 0.3 1.0] [--write]
@@ -13,13 +13,13 @@ against the default, which lands on every save time.
    magnitude in the run. The run itself is unchanged by the references (checked: the same
    frames as without them).
 2. calm: the calm tack to t_f = 500: steps, wall time, y_dist, flip time t1, lift and y_defl
-   of the last frame, by mode (default; dense at each dt_max), with the relative differences
-   from the default; the wall time is the least of REPEATS runs.
+   of the last frame, by mode (landing; dense at each dt_max), with the relative differences
+   from landing; the wall time is the least of REPEATS runs.
    A last mode runs dense output at the largest dt_max without the free sheet's step bound
    (`stepsize.SHEET_SPACING` = inf), to show what the bound costs and what it saves.
 3. sample: the 24 tacks of benchmarks/sample_speed.py to t_f, same columns summarised: median
    wall, total steps, and the largest relative differences of y_dist, y_defl, lift and t1 from
-   the default (runs that flip or oscillate in one mode and not in the other are named).
+   landing (runs that flip or oscillate in one mode and not in the other are named).
 4. criteria: by mode, the work-precision cases of benchmarks/work_precision.py (its
    functions and references): (a) Wagner's start, the largest error at t >= 2; (c) the
    marginal flip time against fixed steps dt = 0.00125; (d) the heavy run's y_dist and lift
@@ -125,10 +125,13 @@ def tack(steady, p, tf, num, spacing=stepsize.SHEET_SPACING):
     return r, time.perf_counter() - t0
 
 
+LANDING = "landing (dense off)"
+
+
 def modes(dt_maxes):
-    """{label: (numerics, free-sheet bound)}: the default, dense at each dt_max, and dense at
-    the largest dt_max without the free sheet's bound."""
-    out = {"default (landing)": (Numerics(), stepsize.SHEET_SPACING)}
+    """{label: (numerics, free-sheet bound)}: landing on every save time, dense at each dt_max,
+    and dense at the largest dt_max without the free sheet's bound (the default tolerances)."""
+    out = {LANDING: (Numerics(dense=False, dt_max=Numerics().save_dt), stepsize.SHEET_SPACING)}
     out.update({f"dense, dt_max {d:g}": (Numerics(dense=True, dt_max=d), stepsize.SHEET_SPACING)
                 for d in dt_maxes})
     d = max(dt_maxes)
@@ -183,7 +186,7 @@ def part_calm(dt_maxes, tf):
         for _ in range(REPEATS - 1):
             wall = min(wall, tack(st, p, tf, num, spacing)[1])
         rows[mode] = s = summary_row(r, wall)
-        b = rows["default (landing)"]
+        b = rows[LANDING]
         diffs = ", ".join(f"{rel(s[k], b[k]):.1e}" for k in ("y_dist", "t1", "lift", "y_defl"))
         row = (f"| {mode} | {s['steps']} | {wall:.2f} | {s['y_dist']:.6f} | "
                f"{_f(s['t1'])} | {s['lift']:.6f} | {s['y_defl']:.6f} | {diffs} |")
@@ -196,14 +199,15 @@ def _f(x, fmt=".4f"):
     return "—" if x is None else format(x, fmt)
 
 
-#: The sample's reference: the default at a tolerance ten times tighter (its own error).
-REFERENCE = "default at rtol = 3e-5, atol = 3e-6"
+#: The sample's reference: landing at a tolerance ten times tighter than the default's.
+REFERENCE = f"landing at rtol = {Numerics().rtol / 10:g}, atol = {Numerics().atol / 10:g}"
 KEYS = ("y_dist", "y_defl", "lift", "t1")
 
 
 def part_sample(dt_maxes, tf):
     ms = modes(dt_maxes)
-    ms[REFERENCE] = (Numerics(rtol=3e-5, atol=3e-6), stepsize.SHEET_SPACING)
+    ms[REFERENCE] = (Numerics(rtol=Numerics().rtol / 10, atol=Numerics().atol / 10, dense=False,
+                              dt_max=Numerics().save_dt), stepsize.SHEET_SPACING)
     out = {m: [] for m in ms}
     steadies = {}
     for p in sample():
@@ -217,7 +221,7 @@ def part_sample(dt_maxes, tf):
             f"{m}: {o[-1]['wall']:.2f} s {o[-1]['steps']} {o[-1]['flip']} "
             f"y_dist {o[-1]['y_dist']:.6f} t1 {_f(o[-1]['t1'])}" for m, o in out.items()),
             flush=True)
-    base, ref = out["default (landing)"], out[REFERENCE]
+    base, ref = out[LANDING], out[REFERENCE]
 
     def worst(rows, against):
         d = {k: [rel(r[k], b[k]) for r, b in zip(rows, against)] for k in KEYS}
@@ -225,12 +229,12 @@ def part_sample(dt_maxes, tf):
 
     lines = [f"24-run sample of benchmarks/sample_speed.py to t_f = {tf:g} (runs numbered 0-23 "
              "in its order); the largest relative difference over the runs (and the run), "
-             "against the default and against the default at a tenth of its tolerance "
+             "against landing and against the reference "
              f"({REFERENCE}):",
              "",
-             "| mode | median wall s | total steps | against the default: y_dist, y_defl, lift, t1 "
+             "| mode | median wall s | total steps | against landing: y_dist, y_defl, lift, t1 "
              "| against the reference: y_dist, y_defl, lift, t1 | runs of another class or "
-             "oscillation flag than the default |", "|---|---|---|---|---|---|"]
+             "oscillation flag than landing |", "|---|---|---|---|---|---|"]
     for mode, rows in out.items():
         wd, wr = worst(rows, base), worst(rows, ref)
         other = [i for i, (r, b) in enumerate(zip(rows, base))
