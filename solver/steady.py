@@ -35,6 +35,7 @@ def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
             du = np.linalg.solve(J, r)
         except np.linalg.LinAlgError:
             return u_to_Z(u, zte), False, norm
+        small = np.max(np.abs(du)) < tol * max(1.0, np.max(np.abs(u)))
         lam = 1.0
         while lam > 1e-3:
             v = u - lam * du
@@ -44,7 +45,8 @@ def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
                 break
             lam *= 0.5
         else:
-            return u_to_Z(u, zte), False, norm
+            # no decrease: at the residual's round-off floor the full step is within tolerance
+            return u_to_Z(u, zte), bool(small), norm
         u, r, norm = v, rv, nv
         if np.max(np.abs(lam * du)) < tol * max(1.0, np.max(np.abs(u))):
             return u_to_Z(u, zte), True, norm

@@ -166,6 +166,21 @@ def test_divergence_threshold_by_direct_steady_solve(T0, hump):
     assert (np.abs(Z.imag).max() > 1e-3) == hump
 
 
+@pytest.mark.slow
+def test_steady_polish_converges_from_a_ramp_state_at_its_round_off_floor():
+    """Fig. 4's (R3, T0, A) = (10, 0.01, 2 deg) at the default numerics: the ramp ends where
+    the direct solve's residual is already at its round-off floor (~1e-10), so no damped
+    step decreases it; that is convergence, and the polished shape is the steady one
+    (y_defl as from the other seeds of the same ramp, docs/method.md)."""
+    r = simulate_steady(10.0, 0.01, 2.0, progress=False)
+    assert r.attrs["steady_converged"]
+    zte = complex(-1.0 + 2.0 * np.exp(-1j * np.deg2rad(2.0)))
+    S = r.series
+    Z, ok, _ = steady_solve(10.0, 0.01, zte, S["x"][-10] + 1j * S["y"][-10], Numerics())
+    assert ok
+    assert np.max(np.abs(Z.imag - S["y"][-1])) < 1e-9
+
+
 def test_divergence_amplitude_large_R3():
     """y_max ~ 1.26 sqrt((T0* - T0)/R3) for large R3 (weakly nonlinear theory near T0*)."""
     m = 33
