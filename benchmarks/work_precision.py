@@ -21,10 +21,12 @@ The reference of (b)-(e) is a fixed-step segment run at dt = 0.00125 for (c) and
 cases to t_f = 500 (the finest affordable there); its own uncertainty is estimated by the
 difference to the run at twice its step (printed). Every run starts from the same steady
 shape (computed once at the default numerics, with the bending rigidity --R2). Writes
-docs/work_precision.png and prints markdown tables (docs/convergence.md).
+docs/work_precision.png (error against wall time, and against accepted steps) and prints
+markdown tables (docs/convergence.md).
 
     python benchmarks/work_precision.py [--cases abcde] [--quick] [--R2 1e-4] [--bend-latch]
         [--methods adaptive landing] [--rtols 1e-3 3e-4 1e-4] [--json FILE]
+    python benchmarks/work_precision.py --replot FILE [--plot docs/work_precision.png]
 """
 import argparse
 import json
@@ -136,7 +138,11 @@ def main():
                          "not throughout")
     ap.add_argument("--json", help="also write the rows to this JSON file (benchmarks/headline.py "
                                    "reads the flip-time error of case (c) from it)")
+    ap.add_argument("--replot", metavar="JSON",
+                    help="only draw --plot from the JSON file of an earlier run")
     args = ap.parse_args()
+    if args.replot:
+        return replot(args.replot, args.plot)
     kinds = [k for k in KINDS if k.split()[-1] in args.methods]
     study = methods(args.quick, args.R2, kinds, args.rtols, args.bend_latch)
     print_machine()
@@ -183,6 +189,9 @@ def main():
 
 
 def plot(results, path):
+    """Error against wall time (top) and against accepted steps (bottom, which do not depend on
+    the machine or its load), one panel per case; results: {case: [(kind, label, wall,
+    error, {"steps": ...}), ...]}."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -190,25 +199,38 @@ def plot(results, path):
     from matplotlib.ticker import NullFormatter
 
     cases = sorted(c for c in results if c != "e")
-    fig, axes = plt.subplots(1, len(cases), figsize=(3.6 * len(cases), 3.4), squeeze=False)
+    fig, axes = plt.subplots(2, len(cases), figsize=(3.6 * len(cases), 6.4), squeeze=False)
     style = {"fixed point": "o-", "fixed segment": "s-", "adaptive": "^-",
              "landing": "v--"}
-    for ax, case in zip(axes[0], cases):
-        for kind, mk in style.items():
-            pts = [(w, max(e, 1e-8)) for k, _, w, e, _ in results[case] if k == kind]
-            if pts:
-                w, e = zip(*pts)
-                ax.loglog(w, e, mk, label=kind, ms=4)
-        ax.set_title(TITLES[case], fontsize=9)
-        ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.set_xlabel("wall time (s, one core)")
-        ax.grid(True, which="both", lw=0.3)
-    axes[0][0].set_ylabel("relative error")
+    for col, case in enumerate(cases):
+        for row, (xlabel, x_of) in enumerate((("wall time (s, one core)", lambda w, q: w),
+                                              ("accepted steps", lambda w, q: q["steps"]))):
+            ax = axes[row][col]
+            for kind, mk in style.items():
+                pts = [(x_of(w, q), max(e, 1e-8)) for k, _, w, e, q in results[case]
+                       if k == kind]      # in the study's order: step or tolerance falling
+                if pts:
+                    x, e = zip(*pts)
+                    ax.loglog(x, e, mk, label=kind, ms=4)
+            ax.set_title(TITLES[case], fontsize=9)
+            ax.xaxis.set_minor_formatter(NullFormatter())
+            ax.set_xlabel(xlabel)
+            ax.grid(True, which="both", lw=0.3)
+        axes[0][col].sharey(axes[1][col])
+    for row in axes:
+        row[0].set_ylabel("relative error")
     axes[0][0].legend(fontsize=7)
     fig.tight_layout()
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
     fig.savefig(path, dpi=120)
     print(f"\nwrote {path}")
+
+
+def replot(json_path, path):
+    """The figure of a run's --json file, without running anything."""
+    data = json.loads(Path(json_path).read_text())
+    plot({c: [(r["kind"], r["label"], r["wall"], r["error"], r) for r in rows]
+          for c, rows in data["cases"].items()}, path)
 
 
 if __name__ == "__main__":
