@@ -55,11 +55,18 @@ ROOT = Path(__file__).resolve().parents[1]
 REPEATS = 3
 
 
+#: A reference step shorter than this fraction of the accepted step is not taken: BDF2's
+#: variable-step derivative over a sliver (a step ratio of 1e-3 and below) makes the
+#: pressure, and so the lift, of that step no reference for the frame.
+SLIVER = 0.1
+
+
 def landing_references(save_dt):
     """A context that, before every commit of a step t_n -> t_n + h that passes save times
     T = k save_dt, attempts the step t_n -> T from the same state (no commit) and records its
-    zeta and lift in the returned dict {T: (zeta, lift)}; the committed attempt is then tried
-    again (the same operations: the state is untouched), so that the run goes on as without."""
+    zeta and lift in the returned dict {T: (zeta, lift)}, unless T - t_n < SLIVER h; the
+    committed attempt is then tried again (the same operations: the state is untouched), so
+    that the run goes on as without."""
     refs = {}
     real = Simulation.commit
 
@@ -69,6 +76,8 @@ def landing_references(save_dt):
         Ts = [k * save_dt for k in range(k0, int(np.ceil(att.t1 / save_dt)) + 1)
               if t0 < k * save_dt < att.t1 - 1e-9 * save_dt]
         for T in Ts:
+            if T - t0 < SLIVER * att.h:
+                continue    # a sliver step: its d_t Gamma, and so its lift, is no reference
             a = self.attempt(T - t0)
             if a.solved:
                 w = self.work

@@ -130,8 +130,8 @@ def test_marginal_flip_time_does_not_depend_on_the_step():
     """The marginal snap-through (R3 = 10, T0 = 1, A = 10 deg, R1 = 1, tack_time = 10):
     with segment shedding and its fixed blob floor, the flip time (first downward zero of
     y_mid after t = 15) moves by 0.12 % from dt = 0.02 to 0.005 (with a floor of dt/2:
-    0.33 %), and the adaptive default lands within 0.3 % of the dt = 0.005 run (measured
-    0.11 %; against dt = 0.00125, 0.13 %: docs/convergence.md)."""
+    0.33 %), and the adaptive default lands within 0.3 % of the dt = 0.005 run (against
+    dt = 0.00125, 0.25 %: docs/convergence.md)."""
     from solver import diagnostics as dg
 
     steady = simulate_steady(10.0, 1.0, 10.0, progress=False)

@@ -19,6 +19,8 @@ from solver.simulation import Simulation
 ROOT = Path(__file__).resolve().parents[1]
 COARSE = dict(m=13)
 TACK = dict(R1=1.0, tack_time=2.0, xi=0.1)
+#: Dense output off: the steps land on every save time (dt_max = save_dt).
+LANDING = dict(dense=False, dt_max=Numerics().save_dt)
 
 
 def _benchmark(name):
@@ -96,7 +98,8 @@ def test_dense_frames_agree_with_a_landing_run(steady):
     differs from one at a tolerance ten times tighter (its own time-stepping error)."""
     runs = [simulate_tack(steady, tf=8.0, numerics=Numerics(**COARSE, **kw), progress=False,
                           **TACK)
-            for kw in (dict(dense=True), {}, dict(rtol=3e-5, atol=3e-6))]
+            for kw in ({}, LANDING, dict(LANDING, rtol=Numerics().rtol / 10,
+                                         atol=Numerics().atol / 10))]
     dense, land, fine = (r.series for r in runs)
     assert np.array_equal(dense["t"], land["t"])
     for k in ("x", "y", "lift"):

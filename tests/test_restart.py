@@ -32,7 +32,7 @@ def steady_file(tmp_path_factory):
 #: The steps of each kind of run: fixed, adaptive landing on the save times, and adaptive with
 #: dense output and steps up to five save intervals.
 STEPS = {"fixed": ["--fixed-step", "--dt", str(NUM["dt"])],
-         "adaptive": ["--rtol", "1e-5", "--atol", "1e-6"],
+         "adaptive": ["--rtol", "1e-5", "--atol", "1e-6", "--no-dense"],
          "dense": ["--rtol", "1e-5", "--atol", "1e-6", "--dense", "--dt-max", "0.5"]}
 
 
