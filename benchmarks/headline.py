@@ -199,10 +199,10 @@ def flipmap_rows(res):
     if "map" in trials.columns:
         trials = trials[trials["map"] == name]
         brackets = brackets[brackets["map"] == name]
-    points = len(list((res / "benchmarks" / "flipmap").glob(f"{name}/*.tsv")))
+    points = trials["point"].nunique()
     src = f"`{res.name}/tables/flipmap.csv`, `flipmap_trials.csv`"
     rows.append(("flipmap-points", "default flip map: boundary points", f"{points} points",
-                 f"`{res.name}/benchmarks/flipmap/{name}/`"))
+                 f"`{res.name}/tables/flipmap_trials.csv`"))
     rows.append(("flipmap-trials", "default flip map: trials", f"{len(trials)} trials", src))
     rows.append(("flipmap-brackets", "default flip map: transitions (brackets)",
                  f"{len(brackets)} brackets", src))
