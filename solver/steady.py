@@ -27,6 +27,9 @@ def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
         evaluate(v, zte, ops, hist, wake, phys, False, work, F)
         return F.copy()
 
+    def within_tol(step):
+        return np.max(np.abs(step)) < tol * max(1.0, np.max(np.abs(u)))
+
     r = resid(u)
     norm = np.linalg.norm(r)
     for _ in range(maxit):
@@ -35,7 +38,6 @@ def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
             du = np.linalg.solve(J, r)
         except np.linalg.LinAlgError:
             return u_to_Z(u, zte), False, norm
-        small = np.max(np.abs(du)) < tol * max(1.0, np.max(np.abs(u)))
         lam = 1.0
         while lam > 1e-3:
             v = u - lam * du
@@ -46,9 +48,9 @@ def steady_solve(R3, T0, zte, Z_guess, numerics, tol=1e-11, maxit=40):
             lam *= 0.5
         else:
             # no decrease: at the residual's round-off floor the full step is within tolerance
-            return u_to_Z(u, zte), bool(small), norm
+            return u_to_Z(u, zte), bool(within_tol(du)), norm
         u, r, norm = v, rv, nv
-        if np.max(np.abs(lam * du)) < tol * max(1.0, np.max(np.abs(u))):
+        if within_tol(lam * du):
             return u_to_Z(u, zte), True, norm
     return u_to_Z(u, zte), False, norm
 
