@@ -140,7 +140,7 @@ LANDING = "landing (dense off)"
 def modes(dt_maxes):
     """{label: (numerics, free-sheet bound)}: landing on every save time, dense at each dt_max,
     and dense at the largest dt_max without the free sheet's bound (the default tolerances)."""
-    out = {LANDING: (Numerics(dense=False, dt_max=Numerics().save_dt), stepsize.SHEET_SPACING)}
+    out = {LANDING: (wp.landing(), stepsize.SHEET_SPACING)}
     out.update({f"dense, dt_max {d:g}": (Numerics(dense=True, dt_max=d), stepsize.SHEET_SPACING)
                 for d in dt_maxes})
     d = max(dt_maxes)
@@ -215,8 +215,8 @@ KEYS = ("y_dist", "y_defl", "lift", "t1")
 
 def part_sample(dt_maxes, tf):
     ms = modes(dt_maxes)
-    ms[REFERENCE] = (Numerics(rtol=Numerics().rtol / 10, atol=Numerics().atol / 10, dense=False,
-                              dt_max=Numerics().save_dt), stepsize.SHEET_SPACING)
+    ms[REFERENCE] = (wp.landing(rtol=Numerics().rtol / 10, atol=Numerics().atol / 10),
+                     stepsize.SHEET_SPACING)
     out = {m: [] for m in ms}
     steadies = {}
     for p in sample():

@@ -26,9 +26,10 @@ from _machine import machine, write_block  # noqa: E402
 from solver.api import simulate_steady, simulate_tack  # noqa: E402
 from solver.diagnostics import summarize  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
+from work_precision import landing  # noqa: E402
 
 MODES = {"adaptive (default)": Numerics(),
-         "landing (dense off)": Numerics(dense=False, dt_max=Numerics().save_dt),
+         "landing (dense off)": landing(),
          "fixed dt = 0.01, point": Numerics(fixed_step=True, dt=0.01, shedding="point")}
 
 

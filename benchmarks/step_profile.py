@@ -48,6 +48,7 @@ from solver.diagnostics import classify_flip  # noqa: E402
 from solver.io import write_result  # noqa: E402
 from solver.membrane import evaluate, jacobian  # noqa: E402
 from solver.numerics import Numerics  # noqa: E402
+from work_precision import landing  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -339,7 +340,7 @@ def main():
     args = ap.parse_args()
     os.environ.setdefault("NUMBA_NUM_THREADS", "1")
     print(f"# machine: {machine()}", flush=True)
-    num = Numerics(dense=False, dt_max=Numerics().save_dt) if args.no_dense else Numerics()
+    num = landing() if args.no_dense else Numerics()
     first = RUNS[args.runs[0]]
     steady = steady_of(first)
     warm_up(first, steady, num)

@@ -64,6 +64,12 @@ def fixed(dt, shedding, **kw):
     return Numerics(fixed_step=True, dt=dt, shedding=shedding, **kw)
 
 
+def landing(**kw):
+    """Adaptive steps with dense output off: they land on every save time, dt_max = save_dt."""
+    save_dt = kw.get("save_dt", Numerics().save_dt)
+    return Numerics(dense=False, dt_max=save_dt, **kw)
+
+
 def methods(quick, R2=0.0, kinds=KINDS, rtols=None, latch=False):
     """(kind, label, Numerics) of every method of the study, with bending rigidity R2 (acting
     from the first compressed step on if `latch`)."""
@@ -75,9 +81,7 @@ def methods(quick, R2=0.0, kinds=KINDS, rtols=None, latch=False):
     out = [("fixed point", f"dt={dt:g}", fixed(dt, "point", **model)) for dt in dts]
     out += [("fixed segment", f"dt={dt:g}", fixed(dt, "segment", **model)) for dt in dts]
     out += [("adaptive", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r, **model)) for r in rtols]
-    save_dt = Numerics().save_dt
-    out += [("landing", f"rtol={r:g}", Numerics(rtol=r, atol=0.1 * r, dense=False, dt_max=save_dt,
-                                                **model)) for r in rtols]
+    out += [("landing", f"rtol={r:g}", landing(rtol=r, atol=0.1 * r, **model)) for r in rtols]
     return [row for row in out if row[0] in kinds]
 
 
