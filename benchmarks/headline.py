@@ -1,6 +1,6 @@
 """The headline numbers of the README and docs, generated into one file from a build.
 
-    python3 benchmarks/headline.py RESULTS_DIR [--flipmap DIR] [--quick DIR]
+    python3 benchmarks/headline.py RESULTS_DIR [--flipmap DIR] [--quick DIR] [--uncertainty]
         [--sample benchmarks/saved/sample_speed.json]
         [--precision benchmarks/saved/work_precision.json] [-o docs/numbers.md]
 
@@ -8,7 +8,8 @@ RESULTS_DIR is a paper-preset build (`snakemake -j2 all`, made in one go from an
 results folder): its tables/runs.csv, tables/table1.csv, steady.csv and benchmarks/. --flipmap
 is the build of the default flip map (`snakemake -j2 flipmap`; default RESULTS_DIR, whose
 flip-map jobs are those that ended after its paper check); --quick a build of the quick
-preset. --sample and --precision are the JSON files that `sample_speed.py --json` and
+preset; --uncertainty takes the rows of the uncertainty study (`snakemake -j2 uncertainty`,
+RESULTS_DIR/tables/uncertainty/ and its benchmark files). --sample and --precision are the JSON files that `sample_speed.py --json` and
 `work_precision.py --json` write; the row taken from each is the one at the paper preset's
 numerics (config/config.yaml). A source that is missing leaves its rows out, and says so.
 
@@ -227,6 +228,59 @@ def quick_rows(res):
              "last end")]
 
 
+def uncertainty_rows(res):
+    """Rows of the uncertainty study in results_dir `res`: its plan, what each setting
+    changed (tables/uncertainty/settings.csv), its cost, the sensitive runs and the cells
+    with a range of % flipped."""
+    import pandas as pd
+
+    from solver.tables import groups
+    from solver.tables.uncertainty import SETTINGS
+
+    unc = res / "tables" / "uncertainty"
+    summary = pd.read_csv(unc / "settings.csv")
+    src = f"`{res.name}/tables/uncertainty/settings.csv`"
+    every = max(summary["runs"])
+    compressed = min(summary["runs"])
+    rows = [("unc-plan", "uncertainty study: sweep runs rerun (all settings; the R2 settings "
+             "only the compressed ones)", f"{every} runs, {compressed} compressed", src)]
+    views = "; ".join(groups.VIEWS.values())
+    jobs = []
+    for r in summary.itertuples():
+        changed = "; ".join(str(getattr(r, f"class_changed_{v}")) for v in groups.VIEWS)
+        rows.append((f"unc-{r.setting}-changed", f"{SETTINGS[r.setting][0]}: runs whose class "
+                     f"changes ({views}), runs whose completion changes",
+                     f"{changed} of {r.runs}; {r.status_changed} completion", src))
+        rows.append((f"unc-{r.setting}-ydist", f"{SETTINGS[r.setting][0]}: change of y_dist "
+                     "(median, largest)",
+                     f"{r.y_dist_change_median:.2g}, {r.y_dist_change_max:.2g}", src))
+        mine = jobs_of(res, "tack", f"uncertainty/{r.setting}/**/*.tsv")
+        jobs += mine
+        rows.append((f"unc-{r.setting}-cost", f"{SETTINGS[r.setting][0]}: core-hours (sum of "
+                     "job walls)", f"{sum(j.wall for j in mine) / 3600:.2f} core-hours",
+                     f"`{res.name}/benchmarks/uncertainty/{r.setting}/`: {len(mine)} jobs"))
+    bsrc = f"`{res.name}/benchmarks/uncertainty/`: {len(jobs)} jobs"
+    rows.append(("unc-cost", "uncertainty study, core-hours (sum of job walls)",
+                 f"{sum(j.wall for j in jobs) / 3600:.2f} core-hours", bsrc))
+    rows.append(("unc-wall", "uncertainty study with `-j2`, wall time", minsec(span(jobs)),
+                 bsrc + ", first start to last end"))
+    sens = pd.read_csv(unc / "sensitive.csv")
+    keys = [k for k in ("R1", "R3", "T0", "A", "tack_time", "xi", "sigma", "chord")
+            if k in sens.columns]
+    rows.append(("unc-sensitive", "sweep runs whose class changes under some setting, in "
+                 "some view", f"{len(sens.drop_duplicates(subset=keys)) if len(sens) else 0} runs",
+                 f"`{res.name}/tables/uncertainty/sensitive.csv`"))
+    rg = pd.read_csv(unc / "table1_ranges.csv")
+    cells = []
+    for v, label in groups.VIEWS.items():
+        t = rg[rg["view"] == v]
+        wide = (t["pct_flipped_hi"] - t["pct_flipped_lo"]).fillna(0) > 1e-9
+        cells.append(f"{int(wide.sum())} of {len(t)} ({label})")
+    rows.append(("unc-cells", "Table I cells whose % flipped has a range over the settings",
+                 ", ".join(cells), f"`{res.name}/tables/uncertainty/table1_ranges.csv`"))
+    return rows
+
+
 def sample_rows(path, ref):
     data = json.loads(Path(path).read_text())
     mode = next((m for m in data["modes"] if same_model(m["numerics"], ref)), None)
@@ -298,6 +352,9 @@ def main(argv=None):
     ap.add_argument("results", help="results_dir of a paper-preset build")
     ap.add_argument("--flipmap", help="results_dir of the default flip map (default: RESULTS)")
     ap.add_argument("--quick", help="results_dir of a quick-preset build")
+    ap.add_argument("--uncertainty", action="store_true",
+                    help="also the rows of the uncertainty study built in RESULTS "
+                         "(snakemake -j2 uncertainty)")
     ap.add_argument("--sample", default=str(ROOT / "benchmarks" / "saved" / "sample_speed.json"))
     ap.add_argument("--precision",
                     default=str(ROOT / "benchmarks" / "saved" / "work_precision.json"))
@@ -318,6 +375,10 @@ def main(argv=None):
         rows += quick_rows(Path(args.quick).resolve())
     else:
         notes.append("quick preset: no build given (--quick)")
+    if args.uncertainty and (res / "tables" / "uncertainty" / "settings.csv").exists():
+        rows += uncertainty_rows(res)
+    elif args.uncertainty:
+        notes.append(f"uncertainty: no {res.name}/tables/uncertainty/settings.csv")
     for fn, path in ((sample_rows, args.sample), (precision_rows, args.precision)):
         if Path(path).exists():
             new, note = fn(path, ref)

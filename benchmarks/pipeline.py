@@ -79,10 +79,11 @@ def _num(x):
 BUNDLE_RUNS = re.compile(r"_(\d+)runs\.tsv$")
 
 
-def jobs_of(res, kind):
-    """The `Job`s of `kind` (a key of KINDS) under results_dir `res`."""
+def jobs_of(res, kind, pattern=None):
+    """The `Job`s of `kind` (a key of KINDS) under results_dir `res`; pattern: the benchmark
+    files' glob under benchmarks/ in place of the kind's."""
     jobs = []
-    for f in sorted((res / "benchmarks").glob(KINDS[kind])):
+    for f in sorted((res / "benchmarks").glob(pattern or KINDS[kind])):
         bundle = BUNDLE_RUNS.search(f.name) if f.parent.name == "bundles" else None
         runs = int(bundle.group(1)) if bundle else (1 if kind in RUN_KINDS else 0)
         with open(f, newline="") as fh:

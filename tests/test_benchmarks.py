@@ -145,3 +145,39 @@ def test_a_build_after_the_paper_check_is_left_out(tmp_path):
     later = hl.later_jobs(res)
     assert sorted(j.path.name for j in later) == ["b.h5.tsv", "p0.tsv"]
     assert hl.span(later) == pytest.approx(130 - 93)
+
+
+def test_headline_rows_of_the_uncertainty_study(tmp_path):
+    """headline.uncertainty_rows reads what each setting changed, the sensitive runs, the
+    ranges and the cost of each setting's jobs."""
+    import pandas as pd
+
+    hl = _benchmark("headline")
+    res = tmp_path / "results"
+    unc = res / "tables" / "uncertainty"
+    unc.mkdir(parents=True)
+    pd.DataFrame([dict(setting="rtol_div10", what="rtol / 10", runs=199, status_changed=6,
+                       y_dist_change_median=1.1e-6, y_dist_change_max=0.051,
+                       class_changed_all=6, class_changed_paper=1),
+                  dict(setting="R2_half", what="R2 / 2", runs=61, status_changed=2,
+                       y_dist_change_median=0.0046, y_dist_change_max=0.076,
+                       class_changed_all=2, class_changed_paper=0)]).to_csv(
+        unc / "settings.csv", index=False)
+    pd.DataFrame([dict(view=v, R1=100, R3=10, T0=1, A=10, tack_time=10, xi=0.2) for v in
+                  ("all", "paper")]).to_csv(unc / "sensitive.csv", index=False)
+    pd.DataFrame([dict(view=v, pct_flipped_lo=lo, pct_flipped_hi=hi) for v, lo, hi in
+                  (("all", 0, 10), ("all", 100, 100), ("paper", 0, 0), ("paper", 50, 50))]
+                 ).to_csv(unc / "table1_ranges.csv", index=False)
+    t = 1.0e9
+    _bench_file(res / "benchmarks" / "uncertainty" / "rtol_div10" / "tack" / "a.tsv", 1800, t)
+    _bench_file(res / "benchmarks" / "uncertainty" / "rtol_div10" / "steady" / "s.tsv", 100, t - 1800)
+    _bench_file(res / "benchmarks" / "uncertainty" / "R2_half" / "tack" / "b.tsv", 900, t + 600)
+    rows = {rid: value for rid, _, value, _ in hl.uncertainty_rows(res)}
+    assert rows["unc-plan"] == "199 runs, 61 compressed"
+    assert rows["unc-rtol_div10-changed"] == "6; 1 of 199; 6 completion"
+    assert rows["unc-R2_half-ydist"] == "0.0046, 0.076"
+    assert rows["unc-rtol_div10-cost"] == "0.53 core-hours"
+    assert rows["unc-cost"] == "0.78 core-hours"
+    assert rows["unc-wall"] == "41 min 40 s"         # 1900 s before t to t + 600
+    assert rows["unc-sensitive"] == "1 runs"
+    assert rows["unc-cells"] == "1 of 2 (all runs), 0 of 2 (paper-comparable)"

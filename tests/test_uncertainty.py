@@ -47,6 +47,8 @@ def test_settings_change_one_thing_each():
     assert s["R2_half"]["R2"] == pytest.approx(5e-5) and s["R2_double"]["R2"] == pytest.approx(2e-4)
     for name, changed in (("rtol_div10", "rtol"), ("m_double", "m"), ("R2_half", "R2")):
         assert {k for k in num if s[name][k] != num[k]} == {changed}
+    # another CPU's BLAS: the build's numerics, in an environment of its own
+    assert s["blas_other"] == num and set(uncertainty.ENVIRONMENT) == {"blas_other"}
     with pytest.raises(ValueError, match="^numerics.R2: "):
         uncertainty.settings({**num, "R2": 0})
     with pytest.raises(ValueError, match="^numerics.fixed_step: "):
@@ -72,16 +74,26 @@ def test_ranges_and_sensitive_runs(base):
     s = s[s.view == "all"]
     assert len(s) == 1 and s.iloc[0].R1 == 100
     assert s.iloc[0].reason == "m_double: flipped -> not flipped; R2_half: flipped -> out"
+    sm = uncertainty.setting_summary(base, {"m_double": m, "R2_half": r2}).set_index("setting")
+    assert sm.loc["m_double", "runs"] == 3 and sm.loc["m_double", "status_changed"] == 0
+    assert sm.loc["m_double", "class_changed_all"] == 1
+    assert sm.loc["m_double", "class_changed_paper"] == 0       # the heavy run is out there
+    assert sm.loc["m_double", "y_dist_change_max"] == pytest.approx(1.05)
+    assert sm.loc["m_double", "y_dist_change_median"] == 0.0
+    assert sm.loc["R2_half", "status_changed"] == 1 and sm.loc["R2_half", "class_changed_all"] == 1
 
 
 def test_make_writes_every_output(base, tmp_path):
     base.to_csv(tmp_path / "runs.csv", index=False)
     m = base.iloc[[0, 1, 2]].copy()
     m.to_csv(tmp_path / "m.csv", index=False)
-    out = {k: tmp_path / f"{k}.out" for k in ("csv", "md", "sensitive", "figure", "paper_check")}
+    out = {k: tmp_path / f"{k}.out" for k in ("csv", "md", "settings", "sensitive", "figure",
+                                               "paper_check")}
     uncertainty.make(tmp_path / "runs.csv", {"m_double": tmp_path / "m.csv"}, out)
     md = out["md"].read_text()
     assert "m_double" in md and "## Sensitive runs" in md and "None." in md
+    assert "## What each setting changed" in md and "| m_double (" in md
+    assert list(pd.read_csv(out["settings"]).setting) == ["m_double"]
     assert out["figure"].read_bytes()[:4] == b"\x89PNG"
     assert "inside our range" in out["paper_check"].read_text()
     with pytest.raises(ValueError, match="reruns: unknown setting 'm97'"):

@@ -751,6 +751,42 @@ def test_run_commands_follow_the_cli_contract(tmp_path):
     assert {o: cmd for o, (cmd, _) in alone.items() if o in batch} == batch
 
 
+UNCERTAINTY_ROW = dict(R1=0.1, R3=10, T0=0.1, A=10, tack_time=10.0, xi=0.0, sigma=0.0, chord=2.0,
+                       status="completed", t_reached=500.0, y_dist=1.0, flip="not_flipped",
+                       t_bend="", bend_latch=True, sweep=True, overshoot=False, slack=False, path="")
+
+
+@pytest.mark.slow
+def test_uncertainty_reruns_the_plan_in_each_setting_blas_other_in_its_environment(tmp_path):
+    """The target uncertainty on a hand-made runs.csv of one mixed cell (the R1 = 100 run
+    flipped, compressed at t = 30): every setting reruns its runs with its own numerics;
+    blas_other reruns all three with the build's numerics under OPENBLAS_CORETYPE, in a run
+    folder of its own."""
+    import pandas as pd
+
+    rows = [{**UNCERTAINTY_ROW, "R1": R1} for R1 in (0.01, 0.1)]
+    rows.append({**UNCERTAINTY_ROW, "R1": 100, "flip": "flipped", "t_bend": 30.0})
+    tables = tmp_path / "results" / "tables"
+    tables.mkdir(parents=True)
+    pd.DataFrame(rows).to_csv(tables / "runs.csv", index=False)
+    out = snakemake("uncertainty", "-n", "-p", tmp_path=tmp_path, config=BUNDLE1).stdout
+    num = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["numerics"]
+    build = rs.numerics_tag(num, PAPER["steady"], PAPER["tack"])
+    tacks = {}                                  # run folder -> R1 of its tack runs
+    for o, (cmd, line) in run_commands(out).items():
+        folder = re.search(r"/runs/(blas_other/[^/]+|[^/]+)/tack/", o)
+        if folder is None or folder.group(1) == build:
+            continue
+        tacks.setdefault(folder.group(1), set()).add(float(cmd[cmd.index("--R1") + 1]))
+        env = "env OPENBLAS_CORETYPE=SandyBridge " if folder.group(1).startswith("blas_") else ""
+        assert line.startswith(f"Shell command: {env}python3 -m solver "), line
+        if env:
+            assert " ".join(cli_args(num)) in shlex.join(cmd)
+    assert tacks.pop(f"blas_other/{build}") == {0.01, 0.1, 100.0}
+    # rtol / 10 and m = 97 rerun the cell; R2 / 2 and 2 R2 only its compressed run
+    assert sorted(map(sorted, tacks.values())) == [[0.01, 0.1, 100.0]] * 2 + [[100.0]] * 2
+
+
 def test_snakemake_sets_the_threads_of_a_job(tmp_path):
     """The run rules' commands set no thread variables: Snakemake gives every shell and script
     job OMP_NUM_THREADS, MKL_NUM_THREADS and OPENBLAS_NUM_THREADS = its threads."""

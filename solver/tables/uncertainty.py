@@ -5,9 +5,12 @@ cell (a (R3, T0, A) that is neither 0 % nor 100 % flipped in one of the views of
 `solver.tables.groups.VIEWS`), every sweep run that is ever compressed (its completion and
 class depend on the step, docs/failures.md) and every failed one. `settings` gives the
 changed numerics: the step tolerance rtol / 10, twice the Chebyshev intervals (m = 97 from
-49), and the bending rigidity R2 halved and doubled. With bend_latch, R2 acts only from a
-run's first compressed step on, so a run that is never compressed is the same run, bitwise,
-whatever R2: only the compressed runs are rerun at the changed R2.
+49), the bending rigidity R2 halved and doubled, and the build's own numerics with another
+CPU's BLAS kernels (`ENVIRONMENT`: OpenBLAS's AVX kernels in place of the AVX2/FMA ones, so
+that the linear algebra rounds differently), a stand-in for another machine. With
+bend_latch, R2 acts only from a run's first compressed step on, so a run that is never
+compressed is the same run, bitwise, whatever R2: only the compressed runs are rerun at the
+changed R2.
 
 `ranges` then takes the build's runs.csv and one runs.csv per setting (the reruns), puts
 each setting's runs in place of the build's and gives, per view and cell, the range of
@@ -34,7 +37,13 @@ SETTINGS = {
     "m_double": ("m = 2 (m - 1) + 1", "all"),
     "R2_half": ("R2 / 2", "compressed"),
     "R2_double": ("2 R2", "compressed"),
+    "blas_other": ("another CPU's BLAS kernels", "all"),
 }
+#: Environment variables of a setting's solver runs. A setting named here keeps the build's
+#: numerics, so its runs go to a run folder of their own (runs/<setting>/<numerics tag>).
+#: OPENBLAS_CORETYPE picks the kernels of numpy's and scipy's OpenBLAS (built for every
+#: x86-64 core type); SandyBridge's use AVX without FMA.
+ENVIRONMENT = {"blas_other": {"OPENBLAS_CORETYPE": "SandyBridge"}}
 #: A class: flipped (groups I and J), not flipped, or out (not usable in the view).
 CLASSES = ("flipped", "not flipped", "out")
 
@@ -54,7 +63,8 @@ def settings(numerics):
     return {"rtol_div10": {**numerics, "rtol": float(f"{float(numerics['rtol']) / 10:.12g}")},
             "m_double": {**numerics, "m": 2 * (m - 1) + 1},
             "R2_half": {**numerics, "R2": R2 / 2},
-            "R2_double": {**numerics, "R2": 2 * R2}}
+            "R2_double": {**numerics, "R2": 2 * R2},
+            "blas_other": dict(numerics)}
 
 
 def _cells(df):
@@ -186,21 +196,60 @@ def sensitive(base, reruns):
     return pd.DataFrame(rows)
 
 
+def setting_summary(base, reruns):
+    """What each setting changed: one row per setting with the runs it reran, per view the
+    runs whose class (CLASSES) changed, the runs whose status (completed, failed) changed,
+    and the median and largest |change| of y_dist over the runs with y_dist in both."""
+    rows = []
+    where = {k: i for i, k in enumerate(_key(base))}
+    for s, r in reruns.items():
+        pair = [(where[k], i) for i, k in enumerate(_key(r)) if k in where]
+        b = base.iloc[[j for j, _ in pair]]
+        o = r.iloc[[i for _, i in pair]]
+        status = (b["status"].astype(str).to_numpy() != o["status"].astype(str).to_numpy())
+        dy = np.abs(column(o, "y_dist") - column(b, "y_dist"))
+        dy = dy[np.isfinite(dy)]
+        row = dict(setting=s, what=SETTINGS[s][0], runs=len(r), status_changed=int(status.sum()),
+                   y_dist_change_median=float(np.median(dy)) if len(dy) else math.nan,
+                   y_dist_change_max=float(dy.max()) if len(dy) else math.nan)
+        moved = substitute(base, r)
+        for name in groups.VIEWS:
+            ref = classes(base, name)
+            row[f"class_changed_{name}"] = int((classes(moved, name).reindex(ref.index)
+                                                != ref).sum())
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
 def _fmt_range(v, lo, hi, f):
     if not np.isfinite(v):
         return "–"
     return f"{f(v)} [{f(lo)}, {f(hi)}]"
 
 
-def render_md(rg, sens, reruns, ref):
-    """table1_ranges.md: per view, the four sub-tables with the build's value and its range
-    over the settings beside the paper's; then the sensitive runs."""
+def render_md(rg, sens, reruns, ref, summary=None):
+    """table1_ranges.md: what each setting changed (`setting_summary`), then per view the
+    four sub-tables with the build's value and its range over the settings beside the
+    paper's; then the sensitive runs."""
     lines = ["# Table I with its range over changed numerics", "",
              "Each cell: the build's value [lowest, highest] over the build and the settings "
              + ", ".join(f"{s} ({SETTINGS[s][0]}, {len(r)} runs)" for s, r in reruns.items())
              + " / the paper's; ✓: the paper's value lies in the range or agrees within "
              "Table I's tolerance. Runs not rerun keep the build's values (R2 changes nothing in "
              "a run that is never compressed).", ""]
+    if summary is not None and len(summary):
+        lines += ["## What each setting changed", "",
+                  "Runs rerun; runs whose class changes, per view; runs whose completion "
+                  "changes; |change of y_dist| over the reruns (median, largest).", "",
+                  "| setting | runs | class changes (" + ", ".join(groups.VIEWS.values())
+                  + ") | completion changes | y_dist change (median, largest) |",
+                  "|---|---|---|---|---|"]
+        for _, r in summary.iterrows():
+            lines.append(f"| {r.setting} ({r.what}) | {r.runs} | "
+                         + "; ".join(str(r[f"class_changed_{v}"]) for v in groups.VIEWS)
+                         + f" | {r.status_changed} | {r.y_dist_change_median:.2g}, "
+                         f"{r.y_dist_change_max:.2g} |")
+        lines.append("")
     t1 = ref["table1"]
     for name, label in groups.VIEWS.items():
         v = rg[rg.view == name]
@@ -279,10 +328,10 @@ def figure(sens, base, reruns, out):
 
 
 def make(runs_csv, reruns, out, tables=None, reference=_table1.REFERENCE):
-    """Write the ranges (csv, md), the sensitive runs (csv, figure) and the paper check
-    with the ranges. reruns: {setting: its runs.csv}; out: paths by key csv, md,
-    sensitive, figure, paper_check; tables: the paper check's tables (runs, steady,
-    table1)."""
+    """Write the ranges (csv, md), what each setting changed (settings), the sensitive runs
+    (csv, figure) and the paper check with the ranges. reruns: {setting: its runs.csv};
+    out: paths by key csv, md, settings, sensitive, figure, paper_check; tables: the paper
+    check's tables (runs, steady, table1)."""
     from ..files import atomic_path
     from . import paper_check
     from .frame import read_table
@@ -294,13 +343,16 @@ def make(runs_csv, reruns, out, tables=None, reference=_table1.REFERENCE):
     rr = {s: read_table(p) for s, p in reruns.items()}
     rg = ranges(base, rr)
     sens = sensitive(base, rr)
+    summary = setting_summary(base, rr)
     ref = _table1.load_reference(reference)
     with atomic_path(out["csv"]) as tmp:
         rg.to_csv(tmp, index=False, float_format="%.6g")
+    with atomic_path(out["settings"]) as tmp:
+        summary.to_csv(tmp, index=False, float_format="%.6g")
     with atomic_path(out["sensitive"]) as tmp:
         sens.to_csv(tmp, index=False, float_format="%.6g")
     with atomic_path(out["md"]) as tmp:
-        tmp.write_text(render_md(rg, sens, rr, ref) + "\n")
+        tmp.write_text(render_md(rg, sens, rr, ref, summary) + "\n")
     with atomic_path(out["figure"]) as tmp:
         figure(sens, base, rr, tmp)
     paper_check.make(tables or {"runs": runs_csv}, out["paper_check"], reference, ranges=rg)

@@ -1,6 +1,8 @@
 """The uncertainty study's runs (workflow/rules/uncertainty.smk): per setting of
-solver.tables.uncertainty.SETTINGS, its run folders (its numerics tag under results_dir) and
-the runs of the plan it reruns."""
+solver.tables.uncertainty.SETTINGS, its run folders (its numerics tag under results_dir, or
+under results_dir/runs/<setting> for a setting of the build's numerics in another
+environment), the runs of the plan it reruns and its solver commands' environment."""
+import shlex
 from pathlib import Path
 
 from solver.tables import uncertainty as unc
@@ -23,8 +25,16 @@ def setup(config, runs_csv):
     runs = {}
     for s, num in numerics.items():
         tag = rs.numerics_tag(num, config["steady"], config["tack"])
+        if s in unc.ENVIRONMENT:
+            tag = f"{s}/{tag}"
         runs[s] = (f"{res}/runs/{tag}/steady", f"{res}/runs/{tag}/tack", unc.runs_of(plan, s))
     return numerics, runs, ""
+
+
+def environment(setting):
+    """`env NAME=value ... ` to put before a setting's solver commands ('' for none)."""
+    env = unc.ENVIRONMENT.get(setting)
+    return "env " + " ".join(f"{k}={shlex.quote(v)}" for k, v in env.items()) + " " if env else ""
 
 
 def tack_paths(runs, setting):

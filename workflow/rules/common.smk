@@ -274,11 +274,12 @@ def batch_commands(runs, kind="tack", numerics=None):
     return commands
 
 
-def solver_shell(command):
+def solver_shell(command, environment=""):
     """Shell command of a solver job: `python3 -m solver COMMAND`, its output in the log.
     Snakemake sets OMP_NUM_THREADS, MKL_NUM_THREADS and OPENBLAS_NUM_THREADS of the job to
-    its threads (config `threads`); no kernel uses numba's own threads."""
-    return f"python3 -m solver {command} > {{log}} 2>&1"
+    its threads (config `threads`); no kernel uses numba's own threads. environment: a
+    prefix such as `env NAME=value ` (workflow/lib/uncertainty.environment)."""
+    return f"{environment}python3 -m solver {command} > {{log}} 2>&1"
 
 
 #: Resources of one run where the config's `resources` names none (config/README.md).

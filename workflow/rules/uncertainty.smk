@@ -1,7 +1,8 @@
 # How certain each Table I cell is (target `uncertainty`, not in `all`): the sweep runs of the
 # mixed cells and every compressed or failed sweep run (solver.tables.uncertainty.plan, from
 # the build's runs.csv) rerun under each of solver.tables.uncertainty.SETTINGS, each setting in
-# its own run folder (its numerics tag) beside the build's. Build `all` (or `tables`) first:
+# its own run folder (its numerics tag) beside the build's; blas_other, the build's numerics
+# with another CPU's BLAS kernels, in runs/blas_other/<numerics tag>. Build `all` (or `tables`) first:
 # the plan is read from runs.csv when the workflow is parsed.
 from workflow.lib import uncertainty as unc_runs
 
@@ -14,6 +15,7 @@ UNCERTAINTY_DIR = f"{RES}/tables/uncertainty"
 UNCERTAINTY_OUT = {
     "csv": f"{UNCERTAINTY_DIR}/table1_ranges.csv",
     "md": f"{UNCERTAINTY_DIR}/table1_ranges.md",
+    "settings": f"{UNCERTAINTY_DIR}/settings.csv",
     "sensitive": f"{UNCERTAINTY_DIR}/sensitive.csv",
     "figure": f"{UNCERTAINTY_DIR}/sensitive.png",
     "paper_check": f"{UNCERTAINTY_DIR}/paper_check_ranges.md",
@@ -25,6 +27,7 @@ UNCERTAINTY_NUMERICS, UNCERTAINTY_RUNS, _UNCERTAINTY_WHY = unc_runs.setup(config
 
 for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
     _num = UNCERTAINTY_NUMERICS[_s]
+    _env = unc_runs.environment(_s)
     # one job per steady shape: a plan that gains shapes leaves the finished ones as they are
     for _shape in rs.unique([rs.initial_of(r, R1_STEADY) for r in _runs]):
         _name = rs.steady_name(_shape).removesuffix(".h5")
@@ -46,7 +49,7 @@ for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
             conda:
                 "../envs/sail.yaml"
             shell:
-                solver_shell("steady {params.args} -o {output}")
+                solver_shell("steady {params.args} -o {output}", _env)
 
     for _j, (_name, _part) in enumerate(rs.bundles(_runs, config["bundle"], R1_STEADY).items()):
 
@@ -69,7 +72,7 @@ for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
             conda:
                 "../envs/sail.yaml"
             shell:
-                solver_shell("batch {params.commands}")
+                solver_shell("batch {params.commands}", _env)
 
     rule:
         name:
