@@ -14,7 +14,6 @@ from functools import lru_cache
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from . import chebyshev
 from .files import plain
@@ -229,6 +228,7 @@ def closest_arc(x, y):
     hi = min(grid[min(i + 1, grid.size - 1)], inner)
     k_star = float(grid[i])
     if dJ(lo) < 0.0 < dJ(hi):
+        from scipy.optimize import brentq  # here: most processes never need it, and it is slow to import
         k_star = brentq(dJ, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps)
     side = 0 if k_star == 0.0 else (1 if k_star > 0.0 else -1)
     return float(abs(k_star)), side

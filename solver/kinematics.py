@@ -19,7 +19,6 @@ from functools import lru_cache
 import math
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .ranges import DEFAULTS, PARAMETERS
 
@@ -140,6 +139,7 @@ def spaps(x, y, w, tol):
                          "the spline would be a straight line")
     if g(lo) >= 0.0:
         raise ValueError(f"tol={tol} too small for a smoothing spline")
+    from scipy.optimize import brentq  # here: most processes never need it, and it is slow to import
     s = brentq(g, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
     lam = 10.0 ** s
     gv, gamma = penalised_spline(x, y, w, lam)
