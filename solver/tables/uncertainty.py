@@ -289,7 +289,7 @@ def render_md(rg, sens, reruns, ref, summary=None):
 
 def figure(sens, base, reruns, out):
     """One panel per sensitive run: y at mid-chord, y(0, t), against t in the build and in
-    every setting that reran it."""
+    every setting that reran it; x marks where a run stops (status failed)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -314,8 +314,11 @@ def figure(sens, base, reruns, out):
             if not hit or "path" not in df.columns:
                 continue
             res = load(str(df["path"].iloc[hit[0]]), series=("y",))
-            ax.plot(res.t, np.atleast_1d(y_mid(np.asarray(res.series["y"]))),
-                    lw=0.8 if s != "build" else 1.4, label=s, color="k" if s == "build" else None)
+            y = np.atleast_1d(y_mid(np.asarray(res.series["y"])))
+            line, = ax.plot(res.t, y, lw=0.8 if s != "build" else 1.4, label=s,
+                            color="k" if s == "build" else None)
+            if str(df["status"].iloc[hit[0]]) == "failed" and len(y):
+                ax.plot(res.t[-1], y[-1], "x", ms=5, color=line.get_color())   # it stops here
         ax.set_title(", ".join(f"{k}={float(r[k]):g}" for k in
                                ("R1", "R3", "T0", "A", "tack_time", "xi")), fontsize=7)
         ax.set_xlabel("t", fontsize=7)
