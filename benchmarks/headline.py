@@ -180,6 +180,45 @@ def paper_rows(res):
     osc = "oscillating" if groups.truthy(runs[sel]["oscillating"]).iloc[0] else "not oscillating"
     rows.append(("fig07c", "fig. 7(c)'s run (R1 = 100, R3 = 100, T0 = 0.01, A = 5, xi = -0.2)",
                  f"{r['status']} at t = {r['t_reached']:g}, {r['flip']}, {osc}", rsrc))
+    return rows + cost_rows(res, runs, jobs)
+
+
+def run_file(res, path):
+    """A runs.csv `path` (relative to the folder the build ran in) as a file under `res`."""
+    path = Path(path)
+    if path.is_absolute():
+        return path
+    return next((c for c in (res.parent / path, res / path) if c.exists()), res.parent / path)
+
+
+def cost_rows(res, runs, jobs):
+    """Where the build's time goes: the tacks' steps and time loops (their files' n_steps and
+    last wall_time) against their jobs' walls, and each kind's share of the job walls."""
+    import h5py
+
+    steps, loops = 0, 0.0
+    tacks = runs[runs["path"].notna()]
+    for path in tacks["path"]:
+        with h5py.File(run_file(res, path), "r") as f:
+            steps += int(f.attrs["n_steps"])
+            loops += float(f["wall_time"][-1])
+    walls = {k: sum(j.wall for j in jobs if j.kind == k) for k in KINDS}
+    src = f"`{res.name}/tables/runs.csv`: the {len(tacks)} tack files' `n_steps` and `wall_time`"
+    rows = [("paper-tack-steps", "time steps of the paper preset's tacks",
+             f"{steps / 1e6:.2f} million steps", src),
+            ("paper-tack-loops", "the tacks' time loops (sum of their wall times)",
+             f"{loops:.0f} s", src),
+            ("paper-tack-step-us", "the tacks' time loops per step", f"{1e6 * loops / steps:.0f} us",
+             src),
+            ("paper-tack-outside", "the tack jobs' walls less their time loops (start-up, "
+             "reading initial shapes, writing results)", f"{walls['tack'] - loops:.0f} s",
+             src + f"; `{res.name}/benchmarks/` tack jobs")]
+    total = sum(walls.values())
+    names = {"tack": "tacks", "steady": "steady shapes", "paper check": "the paper check"}
+    share = ", ".join(f"{names.get(k, k)} {100 * w / total:.0f} %" for k, w in
+                      sorted(walls.items(), key=lambda kv: -kv[1]) if w >= 0.005 * total)
+    rows.append(("paper-shares", "shares of the paper preset's job walls", share,
+                 f"`{res.name}/benchmarks/`: sum of the walls of its {len(jobs)} jobs, by kind"))
     return rows
 
 

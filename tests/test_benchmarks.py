@@ -181,3 +181,31 @@ def test_headline_rows_of_the_uncertainty_study(tmp_path):
     assert rows["unc-wall"] == "41 min 40 s"         # 1900 s before t to t + 600
     assert rows["unc-sensitive"] == "1 runs"
     assert rows["unc-cells"] == "1 of 2 (all runs), 0 of 2 (paper-comparable)"
+
+
+def test_headline_cost_rows_sum_the_tacks_steps_and_loops(tmp_path):
+    """headline.cost_rows: steps and time loops from the run files (paths relative to the
+    folder the build ran in), the rest of the tack jobs' walls, and each kind's share."""
+    import h5py
+    import pandas as pd
+
+    hl = _benchmark("headline")
+    pl = _benchmark("pipeline")
+    res = tmp_path / "results"
+    paths = []
+    for i, (n, wall) in enumerate(((1_200_000, 600.0), (1_230_000, 1830.0))):
+        rel = Path("results") / "runs" / "TAG" / "tack" / f"r{i}.h5"
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        with h5py.File(tmp_path / rel, "w") as f:
+            f.attrs["n_steps"] = n
+            f["wall_time"] = [0.0, wall / 2, wall]
+        paths.append(str(rel))
+    runs = pd.DataFrame({"path": paths})
+    jobs = [pl.Job("tack", 2, 3000.0, 2900.0, 1, 0, None),
+            pl.Job("figures", 0, 1500.0, 1400.0, 1, 0, None),
+            pl.Job("tables", 0, 500.0, 400.0, 1, 0, None)]
+    rows = {rid: value for rid, _, value, _ in hl.cost_rows(res, runs, jobs)}
+    assert rows["paper-tack-steps"] == "2.43 million steps"
+    assert rows["paper-tack-loops"] == "2430 s" and rows["paper-tack-step-us"] == "1000 us"
+    assert rows["paper-tack-outside"] == "570 s"
+    assert rows["paper-shares"] == "tacks 60 %, figures 30 %, tables 10 %"
