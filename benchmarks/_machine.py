@@ -14,20 +14,35 @@ import numba
 import numpy
 
 
-def cpu_model():
+def _cpuinfo(key):
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
+            if line.startswith(key):
                 return line.split(":", 1)[1].strip()
     except OSError:
         pass
-    return platform.processor() or platform.machine()
+    return None
+
+
+def cpu_model():
+    return _cpuinfo("model name") or platform.processor() or platform.machine()
+
+
+def vector_isa():
+    """The widest x86 vector extension of the CPU (AVX-512, AVX2, AVX), which picks the
+    BLAS kernels and so the rounding of a run; '' where /proc/cpuinfo does not say."""
+    flags = set((_cpuinfo("flags") or "").split())
+    return next((name for flag, name in (("avx512f", "AVX-512"), ("avx2", "AVX2"), ("avx", "AVX"))
+                 if flag in flags), "")
 
 
 def machine():
-    """One line: CPU model, cores, Python, numpy and numba versions."""
-    return (f"{cpu_model()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-            f"numpy {numpy.__version__}, numba {numba.__version__}")
+    """One line: CPU model (and its vector extension), cores, Python, numpy and numba
+    versions."""
+    isa = vector_isa()
+    return (f"{cpu_model()}{f' ({isa})' if isa else ''}, {os.cpu_count()} cores, "
+            f"Python {platform.python_version()}, numpy {numpy.__version__}, "
+            f"numba {numba.__version__}")
 
 
 def print_machine(stream=sys.stdout):

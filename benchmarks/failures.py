@@ -34,6 +34,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine, write_block  # noqa: E402
+from pipeline import build_tacks  # noqa: E402
 
 from solver.diagnostics import (CROSSED_REASON, FAILURE_WINDOW, FOLD_TURN,  # noqa: E402
                                 failure_mechanism, summarize)
@@ -64,9 +65,14 @@ def classify(res, window):
 
 
 def tack_runs(folder):
-    """(path, Result) of every tack file below folder (runs/**/*.h5, or **/*.h5)."""
+    """(path, Result) of every tack of a build (a results folder: the files its runs.csv
+    names; other runs under it, such as the uncertainty study's, are not the build's) or of
+    every tack file below a folder (runs/**/*.h5, or **/*.h5)."""
     folder = Path(folder)
-    for path in sorted(folder.glob("runs/**/*.h5")) or sorted(folder.glob("**/*.h5")):
+    paths = build_tacks(folder)
+    if paths is None:
+        paths = sorted(folder.glob("runs/**/*.h5")) or sorted(folder.glob("**/*.h5"))
+    for path in paths:
         try:
             res = load(path)
         except ResultFileError as exc:
@@ -245,8 +251,9 @@ def main(argv=None):
     rows.sort(key=lambda r: (r[2], -r[1].attrs["R1"], r[1].attrs["R3"], r[1].attrs["T0"],
                              r[1].attrs["A"], r[1].attrs["xi"]))
     counts = Counter(r[2] for r in rows)
+    names = ", ".join(Path(r).name for r in args.results)
     out = [f"machine: {machine()}", "",
-           f"{len(rows)} failed tacks in {', '.join(args.results)}; by mechanism: "
+           f"{len(rows)} failed tacks in {names}; by mechanism: "
            + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())), "", table(rows)]
     text = "\n".join(out)
     print(text)

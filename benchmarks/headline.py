@@ -38,7 +38,7 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _machine import machine  # noqa: E402
-from pipeline import KINDS, jobs_of  # noqa: E402
+from pipeline import KINDS, jobs_of, run_file  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -181,14 +181,6 @@ def paper_rows(res):
     rows.append(("fig07c", "fig. 7(c)'s run (R1 = 100, R3 = 100, T0 = 0.01, A = 5, xi = -0.2)",
                  f"{r['status']} at t = {r['t_reached']:g}, {r['flip']}, {osc}", rsrc))
     return rows + cost_rows(res, runs, jobs)
-
-
-def run_file(res, path):
-    """A runs.csv `path` (relative to the folder the build ran in) as a file under `res`."""
-    path = Path(path)
-    if path.is_absolute():
-        return path
-    return next((c for c in (res.parent / path, res / path) if c.exists()), res.parent / path)
 
 
 def cost_rows(res, runs, jobs):

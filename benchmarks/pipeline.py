@@ -93,6 +93,25 @@ def jobs_of(res, kind, pattern=None):
     return jobs
 
 
+def run_file(res, path):
+    """A runs.csv `path` (relative to the folder the build ran in) as a file under
+    results_dir `res`."""
+    path = Path(path)
+    if path.is_absolute():
+        return path
+    return next((c for c in (res.parent / path, res / path) if c.exists()), res.parent / path)
+
+
+def build_tacks(res):
+    """The result files of the tacks of the build in results_dir `res` (its runs.csv), or
+    None where it has no runs.csv."""
+    table = res / "tables" / "runs.csv"
+    if not table.exists():
+        return None
+    with open(table, newline="") as fh:
+        return [run_file(res, r["path"]) for r in csv.DictReader(fh) if r.get("path")]
+
+
 def outside_loop(res, job):
     """Wall of a single-run steady or tack job outside its time loop (the benchmark wall
     less the run file's last `wall_time`), or None for other jobs and unreadable files."""
