@@ -29,18 +29,20 @@ def cpu_model():
 
 
 def vector_isa():
-    """The widest x86 vector extension of the CPU (AVX-512, AVX2, AVX), which picks the
-    BLAS kernels and so the rounding of a run; '' where /proc/cpuinfo does not say."""
+    """The widest x86 vector extension of the CPU (AVX-512, AVX2, AVX), for which numba
+    compiles the kernels and OpenBLAS picks its own (unless OPENBLAS_CORETYPE forces them):
+    both set the rounding of a run. '' where /proc/cpuinfo does not say."""
     flags = set((_cpuinfo("flags") or "").split())
     return next((name for flag, name in (("avx512f", "AVX-512"), ("avx2", "AVX2"), ("avx", "AVX"))
                  if flag in flags), "")
 
 
 def machine():
-    """One line: CPU model (and its vector extension), cores, Python, numpy and numba
-    versions."""
-    isa = vector_isa()
-    return (f"{cpu_model()}{f' ({isa})' if isa else ''}, {os.cpu_count()} cores, "
+    """One line: CPU model (its vector extension, and the BLAS kernels where
+    OPENBLAS_CORETYPE forces them), cores, Python, numpy and numba versions."""
+    forced = os.environ.get("OPENBLAS_CORETYPE", "")
+    cpu = "; ".join(x for x in (vector_isa(), forced and f"OPENBLAS_CORETYPE={forced}") if x)
+    return (f"{cpu_model()}{f' ({cpu})' if cpu else ''}, {os.cpu_count()} cores, "
             f"Python {platform.python_version()}, numpy {numpy.__version__}, "
             f"numba {numba.__version__}")
 

@@ -7,6 +7,7 @@ file is reported by `load` / `read_attrs` as one `ResultFileError` line, never a
 """
 import hashlib
 import json
+import os
 import platform
 import sys
 from dataclasses import dataclass, field
@@ -43,7 +44,9 @@ def provenance():
                 python=platform.python_version(), numpy=np.__version__,
                 scipy=scipy.__version__, numba=numba.__version__, h5py=h5py.version.version,
                 hdf5=h5py.version.hdf5_version, platform=platform.platform(),
-                machine=platform.machine(), argv=json.dumps(sys.argv))
+                machine=platform.machine(), argv=json.dumps(sys.argv),
+                # OpenBLAS's kernels, where forced: they set the rounding of the linear algebra
+                openblas_coretype=os.environ.get("OPENBLAS_CORETYPE", ""))
 
 
 @dataclass

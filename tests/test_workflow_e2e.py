@@ -1,5 +1,6 @@
 """End-to-end run of the tiny preset (tests/data/tiny.yaml): solver runs -> tables -> Table I,
 a figure and a movie -> report."""
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -11,9 +12,11 @@ REPO = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
 
 
-def snakemake(*args, results, config=()):
+def snakemake(*args, results, config=(), configfiles=()):
+    """Snakemake on the tiny preset, then `configfiles` over it, then `config` KEY=VALUEs."""
     cmd = [sys.executable, "-m", "snakemake", "--nolock", *args,
-           "--configfile", "tests/data/tiny.yaml", "--config", f"results_dir={results}", *config]
+           "--configfile", "tests/data/tiny.yaml", *configfiles,
+           "--config", f"results_dir={results}", *config]
     proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, f"{' '.join(cmd)}\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}"
     return proc.stdout + proc.stderr
@@ -56,3 +59,29 @@ def test_tiny_preset_end_to_end(tmp_path):
     report = tmp_path / "report.html"
     snakemake("--report", str(report), *targets, results=res)
     assert report.stat().st_size > 0
+
+
+def test_uncertainty_runs_each_setting_in_its_own_environment(tmp_path):
+    """The uncertainty study's steady jobs, run for real: blas_other's solver runs under
+    OPENBLAS_CORETYPE=SandyBridge (its files record it), every other setting's under the
+    environment of the build (this one's). A hand-made runs.csv of one compressed sweep run puts the tiny preset's shape in
+    every setting's plan."""
+    from solver import io as sio
+    from solver.tables.uncertainty import SETTINGS
+
+    res = tmp_path / "results"
+    (res / "tables").mkdir(parents=True)
+    pd.DataFrame([dict(R1=1, R3=10, T0=0.1, A=5, tack_time=5, xi=0.0, sigma=0.0, chord=2.0,
+                       status="completed", t_reached=12.0, y_dist=1.0, flip="not_flipped",
+                       t_bend=3.0, bend_latch=True, sweep=True, overshoot=False, slack=False,
+                       path="")]).to_csv(res / "tables" / "runs.csv", index=False)
+    adaptive = tmp_path / "adaptive.yaml"          # the study needs error-controlled steps
+    adaptive.write_text("numerics: {fixed_step: false, R2: 1.0e-4, bend_latch: true}\n")
+    rules = [f"uncertainty_steady_{s}_R1=0.1_R3=10_T0=0.1_A=5" for s in SETTINGS]
+    snakemake("-j2", *rules, results=res, configfiles=[str(adaptive)])
+    files = sorted((res / "runs").rglob("steady/*.h5"))
+    assert len(files) == len(SETTINGS)
+    for f in files:
+        forced = sio.read_provenance(f)["openblas_coretype"]
+        build = os.environ.get("OPENBLAS_CORETYPE", "")
+        assert forced == ("SandyBridge" if "/blas_other/" in str(f) else build), f

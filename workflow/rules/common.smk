@@ -278,7 +278,9 @@ def solver_shell(command, environment=""):
     """Shell command of a solver job: `python3 -m solver COMMAND`, its output in the log.
     Snakemake sets OMP_NUM_THREADS, MKL_NUM_THREADS and OPENBLAS_NUM_THREADS of the job to
     its threads (config `threads`); no kernel uses numba's own threads. environment: a
-    prefix such as `env NAME=value ` (workflow/lib/uncertainty.environment)."""
+    prefix such as `env NAME=value ` (workflow/lib/uncertainty.environment), or
+    "{params.env}" where it comes from a loop: Snakemake evaluates a `shell:` expression again
+    when the job runs, so a loop variable in it would have the loop's last value."""
     return f"{environment}python3 -m solver {command} > {{log}} 2>&1"
 
 

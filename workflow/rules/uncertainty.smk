@@ -27,6 +27,8 @@ UNCERTAINTY_NUMERICS, UNCERTAINTY_RUNS, _UNCERTAINTY_WHY = unc_runs.setup(config
 
 for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
     _num = UNCERTAINTY_NUMERICS[_s]
+    # through params, which are evaluated here: a `shell:` expression is evaluated again when
+    # the job runs, and would see the loop's last setting
     _env = unc_runs.environment(_s)
     # one job per steady shape: a plan that gains shapes leaves the finished ones as they are
     for _shape in rs.unique([rs.initial_of(r, R1_STEADY) for r in _runs]):
@@ -43,13 +45,14 @@ for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
                 f"{BENCH}/uncertainty/{_s}/steady/{_name}.tsv"
             params:
                 args=steady_args(_shape, _num),
+                env=_env,
             threads: config["threads"]
             resources:
                 **run_resources("steady"),
             conda:
                 "../envs/sail.yaml"
             shell:
-                solver_shell("steady {params.args} -o {output}", _env)
+                solver_shell("steady {params.args} -o {output}", "{params.env}")
 
     for _j, (_name, _part) in enumerate(rs.bundles(_runs, config["bundle"], R1_STEADY).items()):
 
@@ -66,13 +69,14 @@ for _s, (_steady_dir, _tack_dir, _runs) in UNCERTAINTY_RUNS.items():
                 f"{BENCH}/uncertainty/{_s}/tack/{_name}.tsv"
             params:
                 commands=batch_commands(_part, "tack", _num),
+                env=_env,
             threads: config["threads"]
             resources:
                 **run_resources("tack", len(_part)),
             conda:
                 "../envs/sail.yaml"
             shell:
-                solver_shell("batch {params.commands}", _env)
+                solver_shell("batch {params.commands}", "{params.env}")
 
     rule:
         name:
