@@ -188,12 +188,19 @@ def cost_rows(res, runs, jobs):
     last wall_time) against their jobs' walls, and each kind's share of the job walls."""
     import h5py
 
-    steps, loops = 0, 0.0
+    from solver.tables import groups
+
     tacks = runs[runs["path"].notna()]
+    n, wall = [], []
     for path in tacks["path"]:
         with h5py.File(run_file(res, path), "r") as f:
-            steps += int(f.attrs["n_steps"])
-            loops += float(f["wall_time"][-1])
+            n.append(int(f.attrs["n_steps"]))
+            wall.append(float(f["wall_time"][-1]))
+    n, wall = np.array(n), np.array(wall)
+    steps, loops = int(n.sum()), float(wall.sum())
+    sweep = groups.truthy(tacks["sweep"]).to_numpy()
+    p10, p50, p90 = np.percentile(wall[sweep], [10, 50, 90])
+    s10, s90 = np.percentile(n[sweep], [10, 90])
     walls = {k: sum(j.wall for j in jobs if j.kind == k) for k in KINDS}
     src = f"`{res.name}/tables/runs.csv`: the {len(tacks)} tack files' `n_steps` and `wall_time`"
     rows = [("paper-tack-steps", "time steps of the paper preset's tacks",
@@ -202,6 +209,11 @@ def cost_rows(res, runs, jobs):
              f"{loops:.0f} s", src),
             ("paper-tack-step-us", "the tacks' time loops per step", f"{1e6 * loops / steps:.0f} us",
              src),
+            ("paper-tack-run-s", "a sweep run's time loop: 10th-90th percentile (median, "
+             "largest)", f"{p10:.1f}-{p90:.1f} s (median {p50:.1f} s, largest {wall[sweep].max():.0f} s)",
+             src),
+            ("paper-tack-run-steps", "a sweep run's steps to t_f: 10th-90th percentile",
+             f"{s10:.0f}-{s90:.0f} steps", src),
             ("paper-tack-outside", "the tack jobs' walls less their time loops (start-up, "
              "reading initial shapes, writing results)", f"{walls['tack'] - loops:.0f} s",
              src + f"; `{res.name}/benchmarks/` tack jobs")]

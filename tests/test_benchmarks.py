@@ -193,19 +193,22 @@ def test_headline_cost_rows_sum_the_tacks_steps_and_loops(tmp_path):
     pl = _benchmark("pipeline")
     res = tmp_path / "results"
     paths = []
-    for i, (n, wall) in enumerate(((1_200_000, 600.0), (1_230_000, 1830.0))):
+    for i, (n, wall) in enumerate(((1_200_000, 600.0), (1_230_000, 1830.0), (5, 9.0))):
         rel = Path("results") / "runs" / "TAG" / "tack" / f"r{i}.h5"
         (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
         with h5py.File(tmp_path / rel, "w") as f:
             f.attrs["n_steps"] = n
             f["wall_time"] = [0.0, wall / 2, wall]
         paths.append(str(rel))
-    runs = pd.DataFrame({"path": paths})
-    jobs = [pl.Job("tack", 2, 3000.0, 2900.0, 1, 0, None),
+    runs = pd.DataFrame({"path": paths, "sweep": [True, True, False]})
+    jobs = [pl.Job("tack", 2, 3009.0, 2900.0, 1, 0, None),
             pl.Job("figures", 0, 1500.0, 1400.0, 1, 0, None),
             pl.Job("tables", 0, 500.0, 400.0, 1, 0, None)]
     rows = {rid: value for rid, _, value, _ in hl.cost_rows(res, runs, jobs)}
     assert rows["paper-tack-steps"] == "2.43 million steps"
-    assert rows["paper-tack-loops"] == "2430 s" and rows["paper-tack-step-us"] == "1000 us"
+    assert rows["paper-tack-loops"] == "2439 s" and rows["paper-tack-step-us"] == "1004 us"
     assert rows["paper-tack-outside"] == "570 s"
+    # per-run percentiles over the sweep's runs only (the third, not in the sweep, is left out)
+    assert rows["paper-tack-run-s"] == "723.0-1707.0 s (median 1215.0 s, largest 1830 s)"
+    assert rows["paper-tack-run-steps"] == "1203000-1227000 steps"
     assert rows["paper-shares"] == "tacks 60 %, figures 30 %, tables 10 %"
