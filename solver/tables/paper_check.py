@@ -500,7 +500,10 @@ def make(tables, out_md, reference=table1.REFERENCE, ranges=None):
               "Paper values and comparison rules: `config/paper_reference.yaml`; our values: "
               "`solver/tables/paper_check.py` from runs.csv, steady.csv and table1.csv"
               + (", with the ranges over the changed numerics of the uncertainty study "
-                 "(ours [lowest, highest])" if ranges is not None else "") + ".", "",
+                 "(ours [lowest, highest])" if ranges is not None else
+                 "; `snakemake -j2 uncertainty` writes this report again with each Table I "
+                 "cell's range over changed numerics (tables/uncertainty/paper_check_ranges.md)")
+              + ".", "",
               "| id | where | statement | paper | rule | " + " | ".join(
                   f"ours ({lab}) | verdict ({lab})" for lab in groups.VIEWS.values()) + " |",
               "|---|---|---|---|---|" + "---|---|" * len(groups.VIEWS)]

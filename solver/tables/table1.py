@@ -332,7 +332,8 @@ def render_md(table, note="", counts=None, hyp=None, ref=None):
               + " (separated by ·; ✓/✗ agreement with the paper's value, [n] usable runs), "
               "then the paper's value. Paper-comparable: a sweep run whose membrane is "
               "compressed before t = 150 (t_bend, or at the stated threshold) counts as one "
-              "the paper could not compute.", ""]
+              "the paper could not compute. Each cell's range over changed numerics: "
+              "tables/uncertainty/table1_ranges.md, from `snakemake -j2 uncertainty`.", ""]
     if counts and ref is not None:
         lines += ["## Counts", ""] + _counts_md(counts, ref) + [""]
     for lab, q, R3 in SUBTABLES:
