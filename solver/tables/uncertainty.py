@@ -118,21 +118,27 @@ def _key(df):
             np.c_[tuple(column(df, k, d) for k, d in RUN_KEY_DEFAULTS.items())]]
 
 
+def _pairs(base, reruns):
+    """(row of base, row of reruns) of every run the two share, in base's order."""
+    index = {k: i for i, k in enumerate(_key(reruns))}
+    return [(j, index[k]) for j, k in enumerate(_key(base)) if k in index]
+
+
 def substitute(base, reruns):
     """base (runs.csv) with each row that `reruns` (a runs.csv of some of its runs under
     other numerics) also has replaced by the rerun's row; the set columns stay the base's.
     """
     if not len(reruns):
         return base
-    index = {k: i for i, k in enumerate(_key(reruns))}
+    pairs = _pairs(base, reruns)
     out = base.copy()
-    cols = [c for c in reruns.columns if c in out.columns and c not in
-            ("sweep", "overshoot", "slack", "sets")]
-    for j, k in enumerate(_key(base)):
-        i = index.get(k)
-        if i is not None:
-            for c in cols:
-                out.at[out.index[j], c] = reruns[c].iloc[i]
+    if not pairs:
+        return out
+    rows = out.index[[j for j, _ in pairs]]
+    take = [i for _, i in pairs]
+    for c in reruns.columns:
+        if c in out.columns and c not in ("sweep", "overshoot", "slack", "sets"):
+            out.loc[rows, c] = reruns[c].iloc[take].array
     return out
 
 
@@ -201,9 +207,8 @@ def setting_summary(base, reruns):
     runs whose class (CLASSES) changed, the runs whose status (completed, failed) changed,
     and the median and largest |change| of y_dist over the runs with y_dist in both."""
     rows = []
-    where = {k: i for i, k in enumerate(_key(base))}
     for s, r in reruns.items():
-        pair = [(where[k], i) for i, k in enumerate(_key(r)) if k in where]
+        pair = _pairs(base, r)
         b = base.iloc[[j for j, _ in pair]]
         o = r.iloc[[i for _, i in pair]]
         status = (b["status"].astype(str).to_numpy() != o["status"].astype(str).to_numpy())
