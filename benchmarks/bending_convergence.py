@@ -1,7 +1,7 @@
-"""Formerly failing tacks with the bending rigidity R2: its own parameter, the step and m.
+"""Tacks that fail at R2 = 0, run with the bending rigidity R2: its own parameter, the step, m.
 
-Four runs that stop at the default (R2 = 0): fig. 7(c)'s, fig. 9(d)'s R1 = 100 run, and two
-of the sweep (a leading-edge and a trailing-edge fold). Each runs with R2, latched as the
+Four runs that stop without bending rigidity (R2 = 0): fig. 7(c)'s, fig. 9(d)'s R1 = 100
+run, and two of the sweep (a leading-edge and a trailing-edge fold). Each runs with R2, latched as the
 presets have it (R2 acts from the first compressed step on; --no-bend-latch: throughout),
 from its own steady shape to t_f = 500, at the base setting (R2, m = 49, default numerics)
 and with one thing changed: R2 halved, R2 doubled, other steps (the local error tolerance
